@@ -1,0 +1,103 @@
+#pragma once
+// Uniform Cartesian MAC (staggered) grid and the fields that live on it.
+//
+// Staggering (thesis §2.1.2 uses a uniform Cartesian grid; we stagger to avoid pressure
+// checkerboarding): pressure and volume fraction at cell centres, u on the x-faces, v on the y-faces.
+// Every field uses the same padded array shape, so that one flat index `k` addresses "the same (i,j)"
+// in every field and a direction d moves by `step(d)`. That lets each stencil be written once for
+// both directions.
+//
+//   p(i,j) at ((i+1/2) dx, (j+1/2) dy)     i = 0..nx-1, j = 0..ny-1
+//   u(i,j) at ( i      dx, (j+1/2) dy)     i = 0..nx    (faces 0 and nx lie on the x-boundaries)
+//   v(i,j) at ((i+1/2) dx,  j      dy)     j = 0..ny    (faces 0 and ny lie on the y-boundaries)
+//
+// Indices run from -1 to n+1 in each direction (one ghost layer beyond the last face).
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ibmfem {
+
+using Vec2 = Eigen::Vector2d;
+
+/// Where on the MAC cell a quantity is stored.
+enum class Location { Center, FaceX, FaceY };
+
+/// Staggered location of velocity component d (0 = u on x-faces, 1 = v on y-faces).
+inline Location faceOf(int d) { return d == 0 ? Location::FaceX : Location::FaceY; }
+
+struct Grid {
+  int nx = 0, ny = 0;          ///< number of cells in x and y
+  double x0 = 0.0, y0 = 0.0;   ///< lower-left corner of the domain [m]
+  double dx = 0.0, dy = 0.0;   ///< cell size [m]
+
+  static constexpr int ghost = 1;
+
+  Grid() = default;
+  Grid(int nx_, int ny_, double lx, double ly, double x0_ = 0.0, double y0_ = 0.0)
+      : nx(nx_), ny(ny_), x0(x0_), y0(y0_), dx(lx / nx_), dy(ly / ny_) {}
+
+  int n(int d) const { return d == 0 ? nx : ny; }
+  double h(int d) const { return d == 0 ? dx : dy; }
+  double length(int d) const { return n(d) * h(d); }
+  long cells() const { return static_cast<long>(nx) * ny; }
+
+  /// Padded array extent (indices -1 .. n+1).
+  int sx() const { return nx + 3; }
+  int sy() const { return ny + 3; }
+  std::size_t size() const { return static_cast<std::size_t>(sx()) * sy(); }
+
+  /// Flat index of (i,j); i and j may be -1 .. n+1.
+  int idx(int i, int j) const { return (j + ghost) * sx() + (i + ghost); }
+  /// Flat index offset of one step in direction d.
+  int step(int d) const { return d == 0 ? 1 : sx(); }
+  int iOf(int k) const { return k % sx() - ghost; }
+  int jOf(int k) const { return k / sx() - ghost; }
+
+  /// Physical position of (i,j) at a staggered location [m].
+  Vec2 position(int i, int j, Location loc) const {
+    const double ox = loc == Location::FaceX ? 0.0 : 0.5;
+    const double oy = loc == Location::FaceY ? 0.0 : 0.5;
+    return {x0 + (i + ox) * dx, y0 + (j + oy) * dy};
+  }
+  Vec2 center(int i, int j) const { return position(i, j, Location::Center); }
+
+  /// Index of the cell containing point x (may lie outside 0..n-1 for points off the grid).
+  std::array<int, 2> cellOf(const Vec2& x) const;
+};
+
+/// A scalar on the padded array of a Grid (see the layout above).
+class Field {
+ public:
+  Field() = default;
+  explicit Field(const Grid& g, double value = 0.0) : sx_(g.sx()), data_(g.size(), value) {}
+
+  double& operator()(int i, int j) { return data_[(j + 1) * sx_ + (i + 1)]; }
+  double operator()(int i, int j) const { return data_[(j + 1) * sx_ + (i + 1)]; }
+  double& operator[](int k) { return data_[k]; }
+  double operator[](int k) const { return data_[k]; }
+
+  double* data() { return data_.data(); }
+  const double* data() const { return data_.data(); }
+  std::size_t size() const { return data_.size(); }
+  void fill(double v) { std::fill(data_.begin(), data_.end(), v); }
+
+ private:
+  int sx_ = 0;
+  std::vector<double> data_;
+};
+
+/// The MAC velocity: component d on faceOf(d).
+struct VelocityField {
+  std::array<Field, 2> c;
+  VelocityField() = default;
+  explicit VelocityField(const Grid& g) : c{Field(g), Field(g)} {}
+  Field& operator[](int d) { return c[d]; }
+  const Field& operator[](int d) const { return c[d]; }
+};
+
+}  // namespace ibmfem

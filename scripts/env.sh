@@ -1,0 +1,7 @@
+# Sourced by the build and test scripts. Debian's ROS 1 tools need Debian's python3 (with catkin_pkg),
+# not a pyenv or venv interpreter that may come first in PATH.
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
+unset PYTHONHOME PYENV_VERSION VIRTUAL_ENV
+IBMFEM_SRC="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+IBMFEM_WS="${IBMFEM_WS:-$IBMFEM_SRC/ws}"
+export IBMFEM_SRC IBMFEM_WS
