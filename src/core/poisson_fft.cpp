@@ -1,0 +1,237 @@
+// Fast direct Poisson solver: FFTW r2r along one axis + Thomas across the other (see poisson.h).
+#include <fftw3.h>
+#include <omp.h>
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include "ibmfem/core/poisson.h"
+
+namespace ibmfem {
+
+namespace {
+
+std::mutex& plannerMutex() {  // the FFTW planner is not thread-safe
+  static std::mutex m;
+  return m;
+}
+
+void initFftwThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] { fftw_init_threads(); });
+}
+
+struct AxisTransform {
+  fftw_r2r_kind forward, backward;
+  double norm;                 // backward(forward(x)) = norm * x
+  std::vector<double> lambda;  // eigenvalues of the 1-D Laplacian, one per transformed coefficient
+};
+
+/// The real-to-real transform that diagonalises the 1-D cell-centred Laplacian with these sides.
+AxisTransform axisTransform(PoissonBc low, PoissonBc high, int n, double h) {
+  AxisTransform t;
+  t.lambda.resize(n);
+  const double s = 4.0 / (h * h);
+  auto sin2 = [](double a) { return std::sin(a) * std::sin(a); };
+  if (low == PoissonBc::Periodic) {
+    // Halfcomplex layout: coefficient m holds wavenumber k = min(m, n - m).
+    t.forward = FFTW_R2HC; t.backward = FFTW_HC2R; t.norm = n;
+    for (int m = 0; m < n; ++m) t.lambda[m] = -s * sin2(M_PI * std::min(m, n - m) / n);
+  } else if (low == PoissonBc::Neumann && high == PoissonBc::Neumann) {
+    // DCT-II: even about both boundary faces (j = -1/2 and j = n-1/2).
+    t.forward = FFTW_REDFT10; t.backward = FFTW_REDFT01; t.norm = 2.0 * n;
+    for (int m = 0; m < n; ++m) t.lambda[m] = -s * sin2(M_PI * m / (2.0 * n));
+  } else if (low == PoissonBc::Dirichlet && high == PoissonBc::Dirichlet) {
+    // DST-II: odd about both boundary faces.
+    t.forward = FFTW_RODFT10; t.backward = FFTW_RODFT01; t.norm = 2.0 * n;
+    for (int m = 0; m < n; ++m) t.lambda[m] = -s * sin2(M_PI * (m + 1) / (2.0 * n));
+  } else {
+    // DCT-IV (even low, odd high) or DST-IV (odd low, even high).
+    const bool neumann_low = low == PoissonBc::Neumann;
+    t.forward = neumann_low ? FFTW_REDFT11 : FFTW_RODFT11; t.backward = t.forward; t.norm = 2.0 * n;
+    for (int m = 0; m < n; ++m) t.lambda[m] = -s * sin2(M_PI * (2 * m + 1) / (4.0 * n));
+  }
+  return t;
+}
+
+}  // namespace
+
+struct FftPoissonSolver::Impl {
+  int nx, ny;
+  int axis_t, axis_s;  // transformed axis, tridiagonal axis
+  int n_t, n_s;
+  double h_s;
+  PoissonBoundary bc;
+  bool transform_both;  // both axes periodic: no tridiagonal solve
+  int threads;
+  AxisTransform tt, ts;
+  double norm;
+  std::vector<double> buf;           // buf[s * n_t + t]
+  std::vector<double> cp, inv_den;   // Thomas coefficients per (s, m)
+  double off;                        // off-diagonal 1/h_s^2
+  int pinned_mode = -1;              // singular mode (lambda = 0 with a singular s-direction)
+  fftw_plan fwd_t = nullptr, bwd_t = nullptr, fwd_s = nullptr, bwd_s = nullptr;
+
+  Impl(int nx_, int ny_, double dx, double dy, const PoissonBoundary& bc_, int threads_)
+      : nx(nx_), ny(ny_), bc(bc_), threads(std::max(1, threads_)) {
+    bc.validate();
+    if (nx < 1 || ny < 1) throw std::invalid_argument("poisson: grid must have at least one cell per direction");
+    // Transform the periodic axis if there is one (then no cyclic tridiagonal is ever needed).
+    axis_t = bc.periodic(1) ? 1 : (bc.periodic(0) ? 0 : 1);
+    axis_s = 1 - axis_t;
+    transform_both = bc.periodic(0) && bc.periodic(1);
+    n_t = axis_t == 0 ? nx : ny;
+    n_s = axis_s == 0 ? nx : ny;
+    const double h_t = axis_t == 0 ? dx : dy;
+    h_s = axis_s == 0 ? dx : dy;
+    tt = axisTransform(bc.low(axis_t), bc.high(axis_t), n_t, h_t);
+    ts = axisTransform(bc.low(axis_s), bc.high(axis_s), n_s, h_s);
+    norm = tt.norm * (transform_both ? ts.norm : 1.0);
+    buf.assign(static_cast<std::size_t>(n_t) * n_s, 0.0);
+    makePlans();
+    if (!transform_both) factorTridiagonals();
+  }
+
+  ~Impl() {
+    for (fftw_plan p : {fwd_t, bwd_t, fwd_s, bwd_s})
+      if (p) fftw_destroy_plan(p);
+  }
+
+  void makePlans() {
+    initFftwThreads();
+    std::lock_guard<std::mutex> lock(plannerMutex());
+    fftw_plan_with_nthreads(threads);
+    const unsigned flags = FFTW_MEASURE;
+    int n[1] = {n_t};
+    // Rows of length n_t are contiguous: howmany = n_s, stride 1, distance n_t.
+    fwd_t = fftw_plan_many_r2r(1, n, n_s, buf.data(), nullptr, 1, n_t, buf.data(), nullptr, 1, n_t, &tt.forward, flags);
+    bwd_t = fftw_plan_many_r2r(1, n, n_s, buf.data(), nullptr, 1, n_t, buf.data(), nullptr, 1, n_t, &tt.backward, flags);
+    if (transform_both) {
+      int m[1] = {n_s};
+      fwd_s = fftw_plan_many_r2r(1, m, n_t, buf.data(), nullptr, n_t, 1, buf.data(), nullptr, n_t, 1, &ts.forward, flags);
+      bwd_s = fftw_plan_many_r2r(1, m, n_t, buf.data(), nullptr, n_t, 1, buf.data(), nullptr, n_t, 1, &ts.backward, flags);
+    }
+    if (!fwd_t || !bwd_t || (transform_both && (!fwd_s || !bwd_s)))
+      throw std::runtime_error("poisson: FFTW could not create a plan");
+  }
+
+  /// Precomputes the Thomas sweep for every wavenumber m: the matrix along s is
+  /// off * (x[s-1] + x[s+1]) + (diag_s + lambda_m) x[s], with the boundary rows modified by the ghost
+  /// rule (Neumann: ghost = x[0], so -1/h^2; Dirichlet on the face: ghost = -x[0], so -3/h^2).
+  void factorTridiagonals() {
+    off = 1.0 / (h_s * h_s);
+    auto end_diag = [&](PoissonBc b) { return b == PoissonBc::Neumann ? -off : -3.0 * off; };
+    const bool s_singular = bc.low(axis_s) == PoissonBc::Neumann && bc.high(axis_s) == PoissonBc::Neumann;
+    cp.assign(buf.size(), 0.0);
+    inv_den.assign(buf.size(), 0.0);
+    for (int m = 0; m < n_t; ++m) {
+      const double lam = tt.lambda[m];
+      const bool pin = s_singular && std::abs(lam) < 1e-300;
+      if (pin) pinned_mode = m;
+      double cprev = 0.0;
+      for (int s = 0; s < n_s; ++s) {
+        double b = -2.0 * off + lam;
+        if (n_s == 1) b = lam + (bc.low(axis_s) == PoissonBc::Neumann ? 0.0 : -2.0 * off) +
+                          (bc.high(axis_s) == PoissonBc::Neumann ? 0.0 : -2.0 * off);
+        else if (s == 0) b = end_diag(bc.low(axis_s)) + lam;
+        else if (s == n_s - 1) b = end_diag(bc.high(axis_s)) + lam;
+        double c = s < n_s - 1 ? off : 0.0;
+        double a = s > 0 ? off : 0.0;
+        if (pin && s == 0) { b = 1.0; c = 0.0; }  // x[0] = 0 fixes the free constant
+        const double den = b - a * cprev;
+        if (std::abs(den) < 1e-300) throw std::runtime_error("poisson: singular tridiagonal system");
+        inv_den[static_cast<std::size_t>(s) * n_t + m] = 1.0 / den;
+        cprev = c / den;
+        cp[static_cast<std::size_t>(s) * n_t + m] = cprev;
+      }
+    }
+  }
+
+  void gather(const std::vector<double>& rhs) {
+    if (axis_t == 0) { std::copy(rhs.begin(), rhs.end(), buf.begin()); return; }
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int i = 0; i < nx; ++i)
+      for (int j = 0; j < ny; ++j) buf[static_cast<std::size_t>(i) * ny + j] = rhs[static_cast<std::size_t>(j) * nx + i];
+  }
+
+  void scatter(std::vector<double>& p) const {
+    const double inv = 1.0 / norm;
+    p.resize(static_cast<std::size_t>(nx) * ny);
+    if (axis_t == 0) {
+      for (std::size_t k = 0; k < buf.size(); ++k) p[k] = buf[k] * inv;
+      return;
+    }
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) p[static_cast<std::size_t>(j) * nx + i] = buf[static_cast<std::size_t>(i) * ny + j] * inv;
+  }
+
+  /// Thomas sweeps, vectorised across wavenumbers; each thread owns a contiguous block of m.
+  void solveTridiagonals() {
+    if (pinned_mode >= 0) {  // consistent rhs for the singular mode: zero mean, and x[0] pinned
+      double mean = 0.0;
+      for (int s = 0; s < n_s; ++s) mean += buf[static_cast<std::size_t>(s) * n_t + pinned_mode];
+      mean /= n_s;
+      for (int s = 0; s < n_s; ++s) buf[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
+      buf[pinned_mode] = 0.0;
+    }
+#pragma omp parallel num_threads(threads)
+    {
+      const int nth = omp_get_num_threads(), id = omp_get_thread_num();
+      const int m0 = static_cast<int>(static_cast<long>(n_t) * id / nth);
+      const int m1 = static_cast<int>(static_cast<long>(n_t) * (id + 1) / nth);
+      double* x = buf.data();
+      const double* c = cp.data();
+      const double* inv = inv_den.data();
+      for (int m = m0; m < m1; ++m) x[m] *= inv[m];
+      for (int s = 1; s < n_s; ++s) {
+        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r - n_t;
+#pragma omp simd
+        for (int m = m0; m < m1; ++m) x[r + m] = (x[r + m] - off * x[q + m]) * inv[r + m];
+      }
+      for (int s = n_s - 2; s >= 0; --s) {
+        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r + n_t;
+#pragma omp simd
+        for (int m = m0; m < m1; ++m) x[r + m] -= c[r + m] * x[q + m];
+      }
+    }
+    if (pinned_mode >= 0) {  // return the zero-mean solution
+      double mean = 0.0;
+      for (int s = 0; s < n_s; ++s) mean += buf[static_cast<std::size_t>(s) * n_t + pinned_mode];
+      mean /= n_s;
+      for (int s = 0; s < n_s; ++s) buf[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
+    }
+  }
+
+  void divideEigenvalues() {
+    for (int s = 0; s < n_s; ++s)
+      for (int t = 0; t < n_t; ++t) {
+        const double lam = ts.lambda[s] + tt.lambda[t];
+        double& x = buf[static_cast<std::size_t>(s) * n_t + t];
+        x = std::abs(lam) < 1e-300 ? 0.0 : x / lam;  // zero mode: zero mean
+      }
+  }
+
+  void solve(const std::vector<double>& rhs, std::vector<double>& p) {
+    if (rhs.size() != buf.size()) throw std::invalid_argument("poisson: rhs has the wrong size");
+    gather(rhs);
+    fftw_execute(fwd_t);
+    if (transform_both) {
+      fftw_execute(fwd_s);
+      divideEigenvalues();
+      fftw_execute(bwd_s);
+    } else {
+      solveTridiagonals();
+    }
+    fftw_execute(bwd_t);
+    scatter(p);
+  }
+};
+
+FftPoissonSolver::FftPoissonSolver(int nx, int ny, double dx, double dy, const PoissonBoundary& bc, int threads)
+    : impl_(std::make_unique<Impl>(nx, ny, dx, dy, bc, threads)) {}
+FftPoissonSolver::~FftPoissonSolver() = default;
+void FftPoissonSolver::solve(const std::vector<double>& rhs, std::vector<double>& p) { impl_->solve(rhs, p); }
+
+}  // namespace ibmfem

@@ -1,0 +1,143 @@
+// Poisson solvers against manufactured solutions, for every boundary combination they support.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "ibmfem/core/poisson.h"
+
+using namespace ibmfem;
+
+namespace {
+
+// A 1-D profile that satisfies the boundary pair on [0, L] (zero gradient for Neumann, zero value
+// for Dirichlet), with its second derivative.
+struct Profile {
+  std::function<double(double)> f, f2;
+};
+
+Profile profile(PoissonBc lo, PoissonBc hi, double L) {
+  const double k = M_PI / L;
+  if (lo == PoissonBc::Periodic)
+    return {[=](double x) { return std::sin(2 * k * x) + 0.5 * std::cos(4 * k * x); },
+            [=](double x) { return -4 * k * k * std::sin(2 * k * x) - 8 * k * k * std::cos(4 * k * x); }};
+  if (lo == PoissonBc::Neumann && hi == PoissonBc::Neumann)
+    return {[=](double x) { return std::cos(k * x); }, [=](double x) { return -k * k * std::cos(k * x); }};
+  if (lo == PoissonBc::Dirichlet && hi == PoissonBc::Dirichlet)
+    return {[=](double x) { return std::sin(k * x); }, [=](double x) { return -k * k * std::sin(k * x); }};
+  if (lo == PoissonBc::Neumann)  // Neumann low, Dirichlet high
+    return {[=](double x) { return std::cos(0.5 * k * x); }, [=](double x) { return -0.25 * k * k * std::cos(0.5 * k * x); }};
+  return {[=](double x) { return std::sin(0.5 * k * x); }, [=](double x) { return -0.25 * k * k * std::sin(0.5 * k * x); }};
+}
+
+double solveError(PoissonMethod method, const PoissonBoundary& bc, int n) {
+  const double lx = 2.0, ly = 1.5;
+  const int nx = n, ny = (3 * n) / 4;
+  const double dx = lx / nx, dy = ly / ny;
+  const Profile px = profile(bc.low(0), bc.high(0), lx), py = profile(bc.low(1), bc.high(1), ly);
+  std::vector<double> rhs(nx * ny), exact(nx * ny), p;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double x = (i + 0.5) * dx, y = (j + 0.5) * dy;
+      exact[j * nx + i] = px.f(x) * py.f(y);
+      rhs[j * nx + i] = px.f2(x) * py.f(y) + px.f(x) * py.f2(y);
+    }
+  auto solver = makePoissonSolver(method, nx, ny, dx, dy, bc, 2);
+  solver->solve(rhs, p);
+  if (bc.singular()) {  // compare up to the free constant
+    double m = 0;
+    for (double e : exact) m += e;
+    m /= exact.size();
+    for (double& e : exact) e -= m;
+  }
+  double err = 0, ref = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    err = std::max(err, std::abs(p[k] - exact[k]));
+    ref = std::max(ref, std::abs(exact[k]));
+  }
+  return err / ref;
+}
+
+std::vector<PoissonBoundary> allCombinations() {
+  const std::vector<std::pair<PoissonBc, PoissonBc>> pairs = {
+      {PoissonBc::Periodic, PoissonBc::Periodic}, {PoissonBc::Neumann, PoissonBc::Neumann},
+      {PoissonBc::Dirichlet, PoissonBc::Dirichlet}, {PoissonBc::Neumann, PoissonBc::Dirichlet},
+      {PoissonBc::Dirichlet, PoissonBc::Neumann}};
+  std::vector<PoissonBoundary> out;
+  for (auto x : pairs)
+    for (auto y : pairs) {
+      PoissonBoundary b;
+      b.side = {x.first, x.second, y.first, y.second};
+      out.push_back(b);
+    }
+  return out;
+}
+
+}  // namespace
+
+// Second order for each of the 25 boundary combinations, both solvers, over three grid halvings.
+TEST(Poisson, ManufacturedSolutionSecondOrderAllBoundaryCombinations) {
+  for (PoissonMethod method : {PoissonMethod::Fft, PoissonMethod::Cholmod})
+    for (const PoissonBoundary& bc : allCombinations()) {
+      const double e1 = solveError(method, bc, 16), e2 = solveError(method, bc, 32), e3 = solveError(method, bc, 64);
+      const double o1 = std::log2(e1 / e2), o2 = std::log2(e2 / e3);
+      SCOPED_TRACE(bc.describe() + (method == PoissonMethod::Fft ? " [fft]" : " [cholmod]"));
+      EXPECT_GT(o1, 1.9) << "errors " << e1 << " " << e2 << " " << e3;
+      EXPECT_GT(o2, 1.9) << "errors " << e1 << " " << e2 << " " << e3;
+      EXPECT_LT(e3, 1e-2);  // the periodic profile carries wavenumber 4pi/L
+    }
+}
+
+// The solvers invert the discrete operator exactly: lap(solve(r)) = r to round-off, for random r.
+TEST(Poisson, ExactInverseOfDiscreteOperator) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nx = 40, ny = 30;
+  const double dx = 0.025, dy = 0.03;
+  for (PoissonMethod method : {PoissonMethod::Fft, PoissonMethod::Cholmod})
+    for (const PoissonBoundary& bc : allCombinations()) {
+      std::vector<double> r(nx * ny), p, lp;
+      double mean = 0;
+      for (double& v : r) mean += (v = u(rng));
+      mean /= r.size();
+      if (bc.singular())
+        for (double& v : r) v -= mean;
+      auto solver = makePoissonSolver(method, nx, ny, dx, dy, bc, 1);
+      solver->solve(r, p);
+      applyLaplacian(nx, ny, dx, dy, bc, p, lp);
+      double res = 0, scale = 0;
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        res = std::max(res, std::abs(lp[k] - r[k]));
+        scale = std::max(scale, std::abs(r[k]));
+      }
+      SCOPED_TRACE(bc.describe());
+      EXPECT_LT(res / scale, 1e-10);
+    }
+}
+
+TEST(Poisson, FftAndCholmodAgreeAndThreadsGiveSameResult) {
+  const int nx = 50, ny = 36;
+  PoissonBoundary bc;
+  bc.side = {PoissonBc::Neumann, PoissonBc::Neumann, PoissonBc::Periodic, PoissonBc::Periodic};
+  std::vector<double> r(nx * ny), a, b, c;
+  for (int k = 0; k < nx * ny; ++k) r[k] = std::sin(0.37 * k) * std::cos(0.011 * k * k);
+  double mean = 0;
+  for (double v : r) mean += v;
+  for (double& v : r) v -= mean / r.size();
+  FftPoissonSolver f1(nx, ny, 0.1, 0.1, bc, 1), f2(nx, ny, 0.1, 0.1, bc, 2);
+  CholmodPoissonSolver ch(nx, ny, 0.1, 0.1, bc);
+  f1.solve(r, a);
+  f2.solve(r, b);
+  ch.solve(r, c);
+  for (int k = 0; k < nx * ny; ++k) {
+    EXPECT_NEAR(a[k], b[k], 1e-12);
+    EXPECT_NEAR(a[k], c[k], 1e-9);
+  }
+}
+
+TEST(Poisson, PeriodicOnOneSideIsRejected) {
+  PoissonBoundary bc;
+  bc.side = {PoissonBc::Periodic, PoissonBc::Neumann, PoissonBc::Neumann, PoissonBc::Neumann};
+  EXPECT_THROW(FftPoissonSolver(8, 8, 1, 1, bc), std::invalid_argument);
+}
