@@ -1,0 +1,102 @@
+#pragma once
+// Incompressible Navier-Stokes on the MAC grid: Adams-Bashforth 2 for advection and diffusion and a
+// fractional-step projection (thesis §2.1.2, eq. 2.9-2.13; eq. 2.17-2.19 for the immersed-boundary
+// variant). The fluid knows nothing of bodies: the immersed boundary modifies velocity and pressure
+// between steps through the public fields and operators below.
+
+#include <memory>
+#include <string>
+
+#include "ibmfem/core/boundary.h"
+#include "ibmfem/core/grid.h"
+#include "ibmfem/core/poisson.h"
+
+namespace ibmfem {
+
+struct FluidParams {
+  double rho = 1.0;        ///< density rho_f [kg/m^3]
+  double nu = 1e-2;        ///< kinematic viscosity nu_f [m^2/s]
+  Vec2 body_force{0, 0};   ///< constant body force per unit mass (e.g. a driving pressure gradient) [m/s^2]
+  BoundaryConditions bc;
+  PoissonMethod poisson = PoissonMethod::Fft;
+  int threads = 1;
+  void validate() const;
+};
+
+/// Health of the last step, for the step-by-step divergence checks.
+struct FluidDiagnostics {
+  double cfl = 0.0;             ///< max(|u|/dx + |v|/dy) dt [-]
+  double viscous_number = 0.0;  ///< nu dt (1/dx^2 + 1/dy^2) [-]; AB2 diffusion is stable below 1/4
+  double max_divergence = 0.0;  ///< max |div u| after the projection [1/s]
+  double max_speed = 0.0;       ///< [m/s]
+  bool finite = true;
+};
+
+class FluidSolver {
+ public:
+  FluidSolver(const Grid& g, const FluidParams& p);
+
+  const Grid& grid() const { return grid_; }
+  const FluidParams& params() const { return params_; }
+  double time() const { return time_; }
+
+  VelocityField& velocity() { return u_; }
+  const VelocityField& velocity() const { return u_; }
+  Field& pressure() { return p_; }
+  const Field& pressure() const { return p_; }
+  const Boundary& boundary() const { return boundary_; }
+
+  /// Sets ghosts and boundary faces consistently after the velocity was set from outside (initial
+  /// conditions, tests).
+  void applyBoundaryConditions();
+
+  /// eq. 2.11 / 2.17: u_I = u^n + dt (beta0 H^n + beta1 H^{n-1}) on every unknown face; AB2 with
+  /// variable-step weights (forward Euler on the first step).
+  void predict(double dt);
+  /// eq. 2.12-2.13 / 2.18-2.19: boundary normals at t^{n+1}, lap p = rho/dt div u_I, u = u_I - dt/rho grad p.
+  /// Advances time() by dt.
+  void project(double dt);
+
+  /// u -= dt/rho grad(phi) on the unknown faces whose both neighbouring cells lie in [i0,i1]x[j0,j1]
+  /// (the whole grid by default); phi is a cell-centred field (eq. 2.13, 2.22).
+  void correctVelocity(const Field& phi, double dt, int i0, int j0, int i1, int j1);
+
+  /// Max |div u| over the cells [1/s].
+  double maxDivergence() const;
+  /// Velocity-gradient scale max|u|/min(dx,dy) [1/s], for relative divergence checks.
+  double gradientScale() const;
+  double kineticEnergy() const;  ///< (1/2) rho sum |u|^2 dA [J/m]
+  /// Vorticity dv/dx - du/dy at the cell corners, returned interpolated to cell centres (nx*ny, x fastest).
+  std::vector<double> vorticity() const;
+
+  FluidDiagnostics diagnose(double dt) const;
+
+  /// Largest stable dt for a CFL target and the viscous limit (AB2).
+  double stableDt(double cfl_target) const;
+
+  /// Changes the inflow speed of every inflow side from the next step on (live reconfiguration).
+  void setInflowSpeed(double speed);
+
+  /// Which faces are unknowns: range of component d along x and y.
+  void unknownRange(int d, int& i0, int& i1, int& j0, int& j1) const;
+
+  /// Seconds spent in each phase since construction (advection/diffusion, Poisson, boundaries).
+  struct PhaseTimes { double predict = 0, poisson = 0, boundary = 0, correct = 0; };
+  const PhaseTimes& phaseTimes() const { return times_; }
+
+ private:
+  void computeH(VelocityField& h) const;
+
+  Grid grid_;
+  FluidParams params_;
+  Boundary boundary_;
+  std::unique_ptr<PoissonSolver> poisson_;
+  VelocityField u_, h_, h_old_;
+  Field p_;
+  std::vector<double> rhs_, sol_;
+  double time_ = 0.0, dt_old_ = 0.0;
+  bool have_history_ = false;
+  PhaseTimes times_;
+};
+
+}  // namespace ibmfem
