@@ -1,1 +1,137 @@
-int main() { return 0; }
+// ibmfem_run: runs a scene with no ROS master and writes its outputs to a folder.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "ibmfem/core/csv_writer.h"
+#include "ibmfem/core/scene.h"
+#include "ibmfem/core/simulation.h"
+#include "ibmfem/core/yaml_reader.h"
+#include "ibmfem/tools/progress.h"
+
+namespace fs = std::filesystem;
+using namespace ibmfem;
+
+namespace {
+
+const char* kUsage =
+    "usage: ibmfem_run SCENE.yaml [--out DIR] [--end T | --steps N] [--threads N] [--quiet]\n"
+    "  Runs the scene with no ROS master. Writes DIR/timeseries.csv (one row per output step) and\n"
+    "  DIR/scene.yaml (the scene as run, defaults filled in). DIR defaults to the scene's output.directory.\n"
+    "  --end T      simulated end time [s] (default: the scene's time.end)\n"
+    "  --steps N    stop after N steps instead\n"
+    "  --threads N  override solver.threads\n"
+    "  --quiet      no progress output\n"
+    "exit codes: 0 finished, 1 diverged (outputs so far are valid), 2 bad arguments or scene\n";
+
+struct Args {
+  std::string scene, out;
+  double end = -1;
+  long steps = -1;
+  int threads = 0;
+  bool quiet = false;
+};
+
+[[noreturn]] void usageError(const std::string& why) {
+  std::fprintf(stderr, "ibmfem_run: %s\n%s", why.c_str(), kUsage);
+  std::exit(2);
+}
+
+double parseNumber(const char* s, const char* flag) {
+  char* end = nullptr;
+  const double v = std::strtod(s, &end);
+  if (end == s || *end) usageError(std::string(flag) + " needs a number, got '" + s + "'");
+  return v;
+}
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto next = [&](const char* flag) {
+      if (i + 1 >= argc) usageError(std::string(flag) + " needs a value");
+      return argv[++i];
+    };
+    if (s == "-h" || s == "--help") { std::fputs(kUsage, stdout); std::exit(0); }
+    else if (s == "--out") a.out = next("--out");
+    else if (s == "--end") { a.end = parseNumber(next("--end"), "--end"); if (!(a.end > 0)) usageError("--end must be > 0"); }
+    else if (s == "--steps") { a.steps = static_cast<long>(parseNumber(next("--steps"), "--steps")); if (a.steps < 1) usageError("--steps must be >= 1"); }
+    else if (s == "--threads") { a.threads = static_cast<int>(parseNumber(next("--threads"), "--threads")); if (a.threads < 1) usageError("--threads must be >= 1"); }
+    else if (s == "--quiet") a.quiet = true;
+    else if (!s.empty() && s[0] == '-') usageError("unknown option '" + s + "'");
+    else if (a.scene.empty()) a.scene = s;
+    else usageError("more than one scene file given");
+  }
+  if (a.scene.empty()) usageError("no scene file given");
+  if (a.end > 0 && a.steps > 0) usageError("give --end or --steps, not both");
+  return a;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parseArgs(argc, argv);
+  Scene scene;
+  try {
+    scene = loadScene(args.scene);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "ibmfem_run: bad scene '%s': %s\n", args.scene.c_str(), e.what());
+    return 2;
+  }
+  if (args.threads > 0) scene.fluid.threads = args.threads;
+  if (!args.out.empty()) scene.output.directory = args.out;
+  if (args.end > 0) scene.time.end = args.end;
+  const double t_end = args.steps > 0 ? 1e300 : scene.time.end;
+
+  const fs::path dir(scene.output.directory);
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) { std::fprintf(stderr, "ibmfem_run: cannot create output folder '%s': %s\n", dir.c_str(), ec.message().c_str()); return 2; }
+  { std::ofstream(dir / "scene.yaml") << scene.toYaml(); }
+
+  const bool tty = isatty(fileno(stdout));
+  if (!args.quiet) {
+    std::printf("ibmfem_run: scene '%s' (%s)\n  grid %d x %d, dx = %g m, %s, end %s\n  fluid rho = %g, nu = %g (Re = %g), threads %d\n",
+                scene.name.c_str(), args.scene.c_str(), scene.grid.nx, scene.grid.ny, scene.grid.dx,
+                scene.time.adaptive() ? ("adaptive dt, CFL " + std::to_string(scene.time.cfl)).c_str()
+                                      : ("dt = " + std::to_string(scene.time.dt) + " s").c_str(),
+                args.steps > 0 ? (std::to_string(args.steps) + " steps").c_str() : (std::to_string(scene.time.end) + " s").c_str(),
+                scene.fluid.rho, scene.fluid.nu, scene.reference.velocity * scene.reference.length / scene.fluid.nu,
+                scene.fluid.threads);
+  }
+  int rc = 0;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    Simulation sim(scene);
+    CsvWriter csv((dir / "timeseries.csv").string(), sim.columns());
+    Progress progress(args.steps > 0 ? static_cast<double>(args.steps) : t_end, tty);
+    auto progress_fn = [&] {
+      if (!args.quiet) progress.update(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
+    };
+    try {
+      sim.run(t_end, args.steps, [&](const TimeSeriesRow& r) { csv.write(r.values); }, progress_fn);
+      if (!args.quiet) progress.finish(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
+    } catch (const SimulationDiverged& e) {
+      if (tty && !args.quiet) std::printf("\n");
+      std::fprintf(stderr, "ibmfem_run: run stopped, diverged at %s\n", e.what());
+      rc = 1;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const FluidDiagnostics& d = sim.diagnostics();
+    std::printf("summary: %s, %ld steps, t = %.4f s in %.2f s wall (real-time factor %.3f, %.1f ns/cell-step)\n",
+                rc ? "DIVERGED" : "finished", sim.stepCount(), sim.time(), wall, wall > 0 ? sim.time() / wall : 0.0,
+                sim.stepCount() > 0 ? wall / (sim.stepCount() * static_cast<double>(scene.grid.cells())) * 1e9 : 0.0);
+    std::printf("  last step: CFL %.3f, max |div u| dt %.2e, max speed %.4g m/s, kinetic energy %.6g J/m\n", d.cfl,
+                d.max_divergence * sim.lastDt(), d.max_speed, sim.fluid().kineticEnergy());
+    std::printf("outputs in %s/: timeseries.csv (%ld rows), scene.yaml\n", dir.c_str(), csv.rows());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ibmfem_run: %s\n", e.what());
+    return 2;
+  }
+  return rc;
+}

@@ -1,0 +1,61 @@
+#pragma once
+// A scene: everything a run needs, parsed once from YAML into typed, validated structs
+// (docs/scenes.md lists every key with its unit and default). The solver never reads YAML.
+
+#include <string>
+
+#include "ibmfem/core/fluid.h"
+#include "ibmfem/core/grid.h"
+
+namespace ibmfem {
+
+struct TimeParams {
+  double dt = 0.0;          ///< fixed step [s]; 0 = adaptive from cfl
+  double cfl = 0.5;         ///< target CFL of the adaptive step [-]
+  double dt_max = 0.0;      ///< cap of the adaptive step [s]; 0 = none
+  double end = 1.0;         ///< end time [s]
+  double cfl_limit = 1.0;   ///< a step whose CFL exceeds this stops the run [-]
+  bool adaptive() const { return dt <= 0.0; }
+};
+
+struct InitialParams {
+  enum class Type { Rest, Uniform, TaylorGreen } type = Type::Rest;
+  Vec2 velocity{0, 0};  ///< uniform: the velocity [m/s]; taylor_green: (amplitude, unused) [m/s]
+  double wavelength = 0;  ///< taylor_green: period in x and y [m]; 0 = the domain size
+};
+
+struct OutputParams {
+  int every = 10;           ///< steps between time-series rows
+  double interval = 0.0;    ///< simulated seconds between rows (overrides every when > 0) [s]
+  std::string directory;    ///< default: out/<scene name>
+};
+
+/// Reference scales of the force coefficients and of Re.
+struct ReferenceParams {
+  double length = 1.0;    ///< [m]
+  double velocity = 1.0;  ///< [m/s]
+};
+
+struct Scene {
+  std::string name = "scene";
+  std::string description;
+  std::string source_path;  ///< file it was read from
+  Grid grid;
+  TimeParams time;
+  FluidParams fluid;
+  ReferenceParams reference;
+  InitialParams initial;
+  OutputParams output;
+
+  /// Cross-field checks (the per-field ones run while parsing). Throws SceneError.
+  void validate() const;
+  /// The scene as YAML with every default filled in (what the run actually used).
+  std::string toYaml() const;
+};
+
+/// Parses and validates a scene file. Throws SceneError naming the key and the reason.
+Scene loadScene(const std::string& path);
+/// The same from YAML text (for tests); `origin` names it in messages.
+Scene parseScene(const std::string& yaml_text, const std::string& origin = "<string>");
+
+}  // namespace ibmfem

@@ -1,0 +1,77 @@
+#pragma once
+// A run of a scene: owns the solvers, advances them one step at a time in the order of the thesis's
+// Fig. 2.2, checks each step's health, and produces one time-series row per output step.
+
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "ibmfem/core/fluid.h"
+#include "ibmfem/core/scene.h"
+
+namespace ibmfem {
+
+/// A step broke a limit or produced non-finite values; the run must stop. what() names the step,
+/// the simulated time, the limit and the value.
+class SimulationDiverged : public std::runtime_error {
+ public:
+  SimulationDiverged(long step, double time, const std::string& cause);
+  long step() const { return step_; }
+  double time() const { return time_; }
+  const std::string& cause() const { return cause_; }
+
+ private:
+  long step_;
+  double time_;
+  std::string cause_;
+};
+
+/// One row of the time series; columns() names them with units.
+struct TimeSeriesRow {
+  std::vector<double> values;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene);
+
+  const Scene& scene() const { return scene_; }
+  FluidSolver& fluid() { return fluid_; }
+  const FluidSolver& fluid() const { return fluid_; }
+
+  double time() const { return fluid_.time(); }
+  long stepCount() const { return step_; }
+  double lastDt() const { return last_dt_; }
+  const FluidDiagnostics& diagnostics() const { return diag_; }
+
+  /// Advances one time step. Throws SimulationDiverged when a check fails (the state is then the
+  /// failed one; rows already produced stay valid).
+  void step();
+  /// Runs until t_end or max_steps (<0: no limit), calling on_row for every output row and
+  /// on_progress after every step.
+  void run(double t_end, long max_steps, const std::function<void(const TimeSeriesRow&)>& on_row,
+           const std::function<void()>& on_progress = {});
+
+  /// Column names with units, in row order.
+  std::vector<std::string> columns() const;
+  TimeSeriesRow currentRow() const;
+  bool outputDue() const;
+
+ private:
+  double chooseDt() const;
+  void checkHealth(double dt);
+
+  Scene scene_;
+  FluidSolver fluid_;
+  long step_ = 0;
+  double last_dt_ = 0.0;
+  double next_output_time_ = 0.0;
+  FluidDiagnostics diag_;
+};
+
+/// Sets the scene's initial velocity field.
+void applyInitialCondition(const InitialParams& ic, FluidSolver& fluid);
+
+}  // namespace ibmfem
