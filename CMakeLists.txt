@@ -94,6 +94,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${name} PRIVATE
       IBMFEM_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data"
       IBMFEM_SCENES="${PROJECT_SOURCE_DIR}/config/scenes"
+      IBMFEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       IBMFEM_RUN_EXE="$<TARGET_FILE:ibmfem_run>")
     add_dependencies(${name} ibmfem_run)
   endforeach()
