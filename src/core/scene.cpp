@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ibmfem/core/scene_sections.h"
 #include "ibmfem/core/yaml_reader.h"
 
 namespace ibmfem {
@@ -149,6 +150,7 @@ Scene parseRoot(YamlMap root, const std::string& origin) {
     o.rejectUnknownKeys();
   }
   if (s.output.directory.empty()) s.output.directory = "out/" + s.name;
+  parseBodySections(root, s);
   root.rejectUnknownKeys();
   s.validate();
   return s;
@@ -230,6 +232,7 @@ std::string Scene::toYaml() const {
   e << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "every" << YAML::Value
     << output.every << YAML::Key << "interval" << YAML::Value << output.interval << YAML::Key << "directory"
     << YAML::Value << output.directory << YAML::EndMap;
+  emitBodySections(e, *this);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

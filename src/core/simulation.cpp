@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "ibmfem/core/yaml_reader.h"
+
 namespace ibmfem {
 
 namespace {
@@ -45,7 +47,63 @@ void applyInitialCondition(const InitialParams& ic, FluidSolver& fluid) {
 
 Simulation::Simulation(const Scene& scene) : scene_(scene), fluid_(scene.grid, scene.fluid) {
   scene_.validate();
+  for (std::size_t b = 0; b < scene_.bodies.size(); ++b) {
+    try {
+      bodies_.emplace_back(scene_.bodies[b]);
+    } catch (const std::exception& e) {
+      throw SceneError("bodies[" + std::to_string(b) + "]", e.what());
+    }
+    // The small domain must stay inside the grid, away from the boundary faces.
+    const IndexBox box = bodyCellBox(bodies_.back().surface(), scene_.grid, scene_.ib.margin_cells + 1);
+    const IndexBox raw = bodyCellBox(bodies_.back().surface(), scene_.grid, 0);
+    if (raw.empty() || box.i0 <= 0 || box.j0 <= 0 || box.i1 >= scene_.grid.nx - 1 || box.j1 >= scene_.grid.ny - 1)
+      throw SceneError("bodies[" + std::to_string(b) + "]",
+                       "'" + bodies_.back().name() + "' with its " + std::to_string(scene_.ib.margin_cells) +
+                           "-cell correction margin does not fit inside the grid; move it or enlarge the domain");
+  }
   applyInitialCondition(scene_.initial, fluid_);
+  if (!bodies_.empty()) {
+    ib_ = std::make_unique<ImmersedBoundary>(scene_.grid, scene_.ib);
+    digitize();
+    ib_->average(fluid_);  // the start field already respects the bodies
+    fluid_.refreshGhosts();
+    retrieveLoads();
+  }
+}
+
+void Simulation::moveBodies(double t) {
+  for (Body& b : bodies_)
+    if (b.moving()) b.moveTo(t);
+}
+
+void Simulation::digitize() {
+  std::vector<BodySurface> s;
+  for (const Body& b : bodies_) s.push_back({&b.surface(), b.velocityField()});
+  ib_->digitize(s);  // eq. 2.14-2.16
+}
+
+void Simulation::retrieveLoads() {
+  loads_.resize(bodies_.size());
+  forces_.resize(bodies_.size());
+  RetrievalParams rp;
+  rp.reference_point = scene_.pressure_reference;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    loads_[b] = ibmfem::retrieveLoads(fluid_, bodies_[b].surface(), ib_->centreFraction(), rp);  // eq. 2.28, 2.33
+    forces_[b] = integrateForces(bodies_[b].surface(), loads_[b], bodies_[b].momentCenter());
+  }
+}
+
+double bodyReferenceLength(const Body& b, const Scene& s) {
+  return b.referenceLength() > 0 ? b.referenceLength() : s.reference.length;
+}
+
+ForceCoefficients Simulation::coefficientsOf(std::size_t b) const {
+  return coefficients(forces_.at(b), scene_.fluid.rho, scene_.reference.velocity, bodyReferenceLength(bodies_[b], scene_));
+}
+
+PressureDistribution Simulation::pressureDistributionOf(std::size_t b) const {
+  return pressureDistribution(bodies_.at(b).surface(), loads_.at(b), bodies_[b].leadingEdge(), bodies_[b].trailingEdge(),
+                              scene_.fluid.rho, scene_.reference.velocity);
 }
 
 double Simulation::chooseDt() const {
@@ -59,8 +117,20 @@ double Simulation::chooseDt() const {
 // average, correct, retrieve traction, advance solid) join here as bodies are added.
 void Simulation::step() {
   const double dt = chooseDt();
-  fluid_.predict(dt);  // eq. 2.11
-  fluid_.project(dt);  // eq. 2.12-2.13
+  if (ib_) {
+    moveBodies(time() + dt);  // prescribed motion: the surface at t^{n+1}
+    digitize();               // alpha, v_p (eq. 2.14-2.16)
+  }
+  fluid_.predict(dt);  // u_I (eq. 2.17)
+  fluid_.project(dt);  // p1, u1 (eq. 2.18-2.19)
+  // Without the second-stage correction the averaged field is not divergence-free near the bodies:
+  // the continuity check then looks at the projected field.
+  if (ib_ && !scene_.ib.second_stage_correction) projected_divergence_ = fluid_.maxDivergence();
+  if (ib_) {
+    ib_->average(fluid_);      // u2 (eq. 2.20)
+    ib_->correct(fluid_, dt);  // phi, u3, p2 (eq. 2.21-2.23)
+    retrieveLoads();           // traction on the surface (eq. 2.28, 2.32-2.33)
+  }
   ++step_;
   last_dt_ = dt;
   checkHealth(dt);
@@ -68,6 +138,7 @@ void Simulation::step() {
 
 void Simulation::checkHealth(double dt) {
   diag_ = fluid_.diagnose(dt);
+  if (ib_ && !scene_.ib.second_stage_correction) diag_.max_divergence = projected_divergence_;
   if (!diag_.finite) throw SimulationDiverged(step_, time(), "non-finite velocity or pressure (the flow blew up)");
   if (diag_.cfl > scene_.time.cfl_limit)
     throw SimulationDiverged(step_, time(), "CFL " + fmt(diag_.cfl) + " exceeds the limit time.cfl_limit = " +
@@ -105,13 +176,25 @@ void Simulation::run(double t_end, long max_steps, const std::function<void(cons
 }
 
 std::vector<std::string> Simulation::columns() const {
-  return {"time [s]", "step", "dt [s]", "cfl [-]", "max_div_dt [-]", "kinetic_energy [J/m]", "max_speed [m/s]",
-          "net_outflow [m^2/s]"};
+  std::vector<std::string> c = {"time [s]", "step", "dt [s]", "cfl [-]", "max_div_dt [-]", "kinetic_energy [J/m]",
+                                "max_speed [m/s]", "net_outflow [m^2/s]"};
+  for (const Body& b : bodies_)
+    for (const char* q : {"cd [-]", "cl [-]", "cm [-]", "cd_pressure [-]", "cd_viscous [-]", "cl_pressure [-]",
+                          "cl_viscous [-]", "fx [N/m]", "fy [N/m]"})
+      c.push_back(b.name() + "_" + q);
+  return c;
 }
 
 TimeSeriesRow Simulation::currentRow() const {
-  return {{time(), static_cast<double>(step_), last_dt_, diag_.cfl, diag_.max_divergence * last_dt_,
-           fluid_.kineticEnergy(), diag_.max_speed, fluid_.boundary().netOutflow(fluid_.velocity())}};
+  TimeSeriesRow r{{time(), static_cast<double>(step_), last_dt_, diag_.cfl, diag_.max_divergence * last_dt_,
+                   fluid_.kineticEnergy(), diag_.max_speed, fluid_.boundary().netOutflow(fluid_.velocity())}};
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const ForceCoefficients c = coefficientsOf(b);
+    const Vec2 f = forces_[b].total();
+    for (double v : {c.cd, c.cl, c.cm, c.cd_pressure, c.cd_viscous, c.cl_pressure, c.cl_viscous, f.x(), f.y()})
+      r.values.push_back(v);
+  }
+  return r;
 }
 
 }  // namespace ibmfem

@@ -1,6 +1,7 @@
 // ibmfem_run: runs a scene with no ROS master and writes its outputs to a folder.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,7 @@
 #include "ibmfem/core/csv_writer.h"
 #include "ibmfem/core/scene.h"
 #include "ibmfem/core/simulation.h"
+#include "ibmfem/core/snapshot.h"
 #include "ibmfem/core/yaml_reader.h"
 #include "ibmfem/tools/progress.h"
 
@@ -110,7 +112,20 @@ int main(int argc, char** argv) {
     Simulation sim(scene);
     CsvWriter csv((dir / "timeseries.csv").string(), sim.columns());
     Progress progress(args.steps > 0 ? static_cast<double>(args.steps) : t_end, tty);
+    SnapshotWriter snapshots(dir.string(), sim);
+    std::vector<double> snap_times = scene.snapshots.times;
+    std::sort(snap_times.begin(), snap_times.end());
+    std::size_t next_snap = 0;
+    double next_interval = scene.snapshots.interval;
     auto progress_fn = [&] {
+      const double t = sim.time(), tol = 0.5 * sim.lastDt();
+      bool due = false;
+      while (next_snap < snap_times.size() && snap_times[next_snap] <= t + tol) { due = true; ++next_snap; }
+      if (scene.snapshots.interval > 0 && next_interval <= t + tol) {
+        due = true;
+        while (next_interval <= t + tol) next_interval += scene.snapshots.interval;
+      }
+      if (due) snapshots.write(sim, scene.snapshots.vorticity_scale);
       if (!args.quiet) progress.update(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
     };
     try {
@@ -121,6 +136,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "ibmfem_run: run stopped, diverged at %s\n", e.what());
       rc = 1;
     }
+    const std::string last_png = snapshots.write(sim, scene.snapshots.vorticity_scale);  // always the final state
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const FluidDiagnostics& d = sim.diagnostics();
     std::printf("summary: %s, %ld steps, t = %.4f s in %.2f s wall (real-time factor %.3f, %.1f ns/cell-step)\n",
@@ -128,7 +144,13 @@ int main(int argc, char** argv) {
                 sim.stepCount() > 0 ? wall / (sim.stepCount() * static_cast<double>(scene.grid.cells())) * 1e9 : 0.0);
     std::printf("  last step: CFL %.3f, max |div u| dt %.2e, max speed %.4g m/s, kinetic energy %.6g J/m\n", d.cfl,
                 d.max_divergence * sim.lastDt(), d.max_speed, sim.fluid().kineticEnergy());
-    std::printf("outputs in %s/: timeseries.csv (%ld rows), scene.yaml\n", dir.c_str(), csv.rows());
+    for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      const ForceCoefficients c = sim.coefficientsOf(b);
+      std::printf("  body '%s': Cd %.4f (pressure %.4f, viscous %.4f), Cl %.4f, Cm %.4f\n", sim.bodies()[b].name().c_str(),
+                  c.cd, c.cd_pressure, c.cd_viscous, c.cl, c.cm);
+    }
+    std::printf("outputs in %s/: timeseries.csv (%ld rows), scene.yaml, snapshots.csv (%d snapshots; last: %s)\n",
+                dir.c_str(), csv.rows(), snapshots.count(), last_png.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ibmfem_run: %s\n", e.what());
     return 2;

@@ -49,6 +49,8 @@ class FluidSolver {
   /// Sets ghosts and boundary faces consistently after the velocity was set from outside (initial
   /// conditions, tests).
   void applyBoundaryConditions();
+  /// Refills ghosts and periodic copies after the velocity was modified inside the domain.
+  void refreshGhosts() { boundary_.fillGhosts(u_); }
 
   /// eq. 2.11 / 2.17: u_I = u^n + dt (beta0 H^n + beta1 H^{n-1}) on every unknown face; AB2 with
   /// variable-step weights (forward Euler on the first step).
@@ -60,6 +62,10 @@ class FluidSolver {
   /// u -= dt/rho grad(phi) on the unknown faces whose both neighbouring cells lie in [i0,i1]x[j0,j1]
   /// (the whole grid by default); phi is a cell-centred field (eq. 2.13, 2.22).
   void correctVelocity(const Field& phi, double dt, int i0, int j0, int i1, int j1);
+
+  /// Solves lap(x) = rhs (compact nx*ny arrays) with the pressure's boundary kinds and the solver
+  /// built for the projection; used by the whole-domain second-stage correction.
+  void solvePoisson(const std::vector<double>& rhs, std::vector<double>& x) { poisson_->solve(rhs, x); }
 
   /// Max |div u| over the cells [1/s].
   double maxDivergence() const;

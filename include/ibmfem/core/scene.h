@@ -4,8 +4,12 @@
 
 #include <string>
 
+#include <vector>
+
+#include "ibmfem/core/body.h"
 #include "ibmfem/core/fluid.h"
 #include "ibmfem/core/grid.h"
+#include "ibmfem/core/immersed_boundary.h"
 
 namespace ibmfem {
 
@@ -36,6 +40,13 @@ struct ReferenceParams {
   double velocity = 1.0;  ///< [m/s]
 };
 
+/// Field snapshots: vorticity PNG + raw field, and Cp per body, at given times.
+struct SnapshotParams {
+  std::vector<double> times;     ///< simulated times [s]
+  double interval = 0.0;         ///< also every `interval` seconds when > 0 [s]
+  double vorticity_scale = 10.0; ///< colour scale of the vorticity images: +-this [1/s]
+};
+
 struct Scene {
   std::string name = "scene";
   std::string description;
@@ -46,6 +57,10 @@ struct Scene {
   ReferenceParams reference;
   InitialParams initial;
   OutputParams output;
+  std::vector<BodyParams> bodies;
+  IbParams ib;
+  SnapshotParams snapshots;
+  Vec2 pressure_reference{0, 0};  ///< where the free-stream pressure p_ref is read [m]
 
   /// Cross-field checks (the per-field ones run while parsing). Throws SceneError.
   void validate() const;

@@ -8,8 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "ibmfem/core/body.h"
 #include "ibmfem/core/fluid.h"
+#include "ibmfem/core/immersed_boundary.h"
 #include "ibmfem/core/scene.h"
+#include "ibmfem/core/surface_forces.h"
 
 namespace ibmfem {
 
@@ -46,6 +49,15 @@ class Simulation {
   double lastDt() const { return last_dt_; }
   const FluidDiagnostics& diagnostics() const { return diag_; }
 
+  const std::vector<Body>& bodies() const { return bodies_; }
+  /// Null when the scene has no body.
+  const ImmersedBoundary* immersedBoundary() const { return ib_.get(); }
+  /// Surface loads and integrated forces of each body after the last step.
+  const std::vector<SurfaceLoads>& loads() const { return loads_; }
+  const std::vector<BodyForces>& forces() const { return forces_; }
+  ForceCoefficients coefficientsOf(std::size_t body) const;
+  PressureDistribution pressureDistributionOf(std::size_t body) const;
+
   /// Advances one time step. Throws SimulationDiverged when a check fails (the state is then the
   /// failed one; rows already produced stay valid).
   void step();
@@ -62,11 +74,19 @@ class Simulation {
  private:
   double chooseDt() const;
   void checkHealth(double dt);
+  void moveBodies(double t);
+  void digitize();
+  void retrieveLoads();
 
   Scene scene_;
   FluidSolver fluid_;
+  std::vector<Body> bodies_;
+  std::unique_ptr<ImmersedBoundary> ib_;
+  std::vector<SurfaceLoads> loads_;
+  std::vector<BodyForces> forces_;
   long step_ = 0;
   double last_dt_ = 0.0;
+  double projected_divergence_ = 0.0;
   double next_output_time_ = 0.0;
   FluidDiagnostics diag_;
 };

@@ -1,0 +1,88 @@
+#pragma once
+// Kajishima's body-force immersed boundary in the thesis's two-stage form (§2.2, Fig. 2.2):
+//   digitize : alpha and v_p at the u- and v-faces (and cell centres) of every body   eq. 2.14-2.16
+//   average  : u2 = (1 - alpha) u1 + alpha v_p                                        eq. 2.20
+//   correct  : lap(phi) = rho/dt div(u2) on the small domain around the bodies        eq. 2.21
+//              u3 = u2 - dt/rho grad(phi),  p2 = p1 + phi                             eq. 2.22-2.23
+// The small domain is the bodies' cell box grown by a margin; phi has a homogeneous Neumann condition
+// on its sides and the faces on those sides keep their flux, so div(u3) = 0 inside and the flow
+// outside is untouched (the margin keeps every face with alpha > 0 strictly inside). The operator
+// depends only on the box size, so one factorisation per size is built and reused.
+
+#include <map>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "ibmfem/core/digitizer.h"
+#include "ibmfem/core/fluid.h"
+#include "ibmfem/core/poisson.h"
+
+namespace ibmfem {
+
+struct IbParams {
+  bool second_stage_correction = true;  ///< false reproduces "fractional step without correction" (§3.1.2)
+  /// Where eq. 2.21 is solved. Small: the thesis's small domain (Fig. 2.3), the bodies' box plus a
+  /// margin, Neumann on its sides. Global: the whole grid with the projection's own fast solver; phi
+  /// then reaches the far field, which the small domain's walls cut off (docs/validation.md shows what
+  /// that does to the forces).
+  enum class Domain { Small, Global } domain = Domain::Global;
+  int margin_cells = 6;                 ///< small-domain margin around the bodies' cell box [cells]
+  PoissonMethod solver = PoissonMethod::Cholmod;  ///< small-domain Poisson solver
+  DigitizerParams digitizer;
+  void validate() const;
+};
+
+/// What one body presents to the fluid: its surface now and, optionally, its velocity field.
+struct BodySurface {
+  const SurfacePolygon* surface = nullptr;
+  SolidVelocityFn velocity;  ///< empty: interpolate the surface node velocities
+};
+
+class ImmersedBoundary {
+ public:
+  ImmersedBoundary(const Grid& g, const IbParams& p);
+
+  const IbParams& params() const { return params_; }
+  IbParams& params() { return params_; }
+
+  /// eq. 2.14-2.16 for every body, combined as alpha = min(1, sum), v_p the alpha-weighted mean.
+  void digitize(const std::vector<BodySurface>& bodies);
+  /// eq. 2.20 on every face with alpha > 0.
+  void average(FluidSolver& fluid) const;
+  /// eq. 2.21-2.23 on the small domain (no-op when the correction is switched off).
+  void correct(FluidSolver& fluid, double dt);
+
+  /// Solid fraction at cell centres (dense), for pressure retrieval and pictures.
+  const Field& centreFraction() const { return alpha_centre_; }
+  /// The small domain of the last correction (cells).
+  const IndexBox& smallDomain() const { return box_; }
+  /// Sum of alpha dx dy over the cell centres: the digitized solid area [m^2].
+  double solidArea() const;
+
+ private:
+  void accumulate(const SolidFraction& f, int component);
+  void correctSmall(FluidSolver& fluid, double dt);
+  void correctGlobal(FluidSolver& fluid, double dt);
+
+  Grid grid_;
+  IbParams params_;
+  Digitizer digitizer_;
+  std::array<SolidFraction, 3> scratch_;
+  // Combined faces: flat index, alpha, v_p component, per velocity component.
+  struct FaceSet {
+    std::vector<int> index;
+    std::vector<double> alpha, vp;
+  };
+  std::array<FaceSet, 2> faces_;
+  Field alpha_centre_;
+  std::vector<int> centre_touched_;
+  // Dense accumulators for several bodies, cleared only where touched.
+  std::array<Field, 2> acc_alpha_, acc_vp_;
+  IndexBox box_;
+  Field phi_;
+  std::vector<double> rhs_, sol_;
+  std::map<std::pair<int, int>, std::unique_ptr<PoissonSolver>> solvers_;
+};
+
+}  // namespace ibmfem
