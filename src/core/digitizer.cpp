@@ -24,12 +24,12 @@ inline double alphaOf(double ds, double lambda, double delta) {
   return 1.0 / (1.0 + std::exp(2.0 * z));
 }
 
-/// alpha at a point whose nearest surface point is q, at distance d = |p - q| (d2 = d^2), sign from
-/// the inside test. n = (p - q)/d, so lambda = (|p_x - q_x| + |p_y - q_y|) / d (eq. 2.15).
-inline double alphaNear(double px, double py, double qx, double qy, double d2, bool inside, double delta) {
+/// alpha at a point offset by (ox, oy) from its nearest surface point, d2 = ox^2 + oy^2, sign from
+/// the inside test. n = +-(ox, oy)/d, so lambda = (|ox| + |oy|) / d, in [1, sqrt 2] (eq. 2.15).
+inline double alphaNear(double ox, double oy, double d2, bool inside, double delta) {
   if (d2 == 0.0) return 0.5;  // on the surface: ds = 0 whatever the normal
   const double d = std::sqrt(d2);
-  const double lambda = (std::abs(px - qx) + std::abs(py - qy)) / d;
+  const double lambda = (std::abs(ox) + std::abs(oy)) / d;
   return alphaOf(inside ? -d : d, lambda, delta);
 }
 
@@ -84,11 +84,14 @@ double volumeFractionAt(const SurfacePolygon& poly, const Vec2& p, double delta,
   const Vec2& a = poly.x[s.edge];
   const Vec2& b = poly.x[poly.next(s.edge)];
   // Same arithmetic as the Digitizer's band loop, so the two agree to the last bit in the band test.
-  const double d2 = segmentDistance2(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());
+  const double ex = b.x() - a.x(), ey = b.y() - a.y();
+  double t, off_x, off_y;
+  const double d2 =
+      segmentDistance2(p.x(), p.y(), a.x(), a.y(), ex, ey, inverseSquaredLength(ex, ey), &t, &off_x, &off_y);
   const double band = params.band_cells * delta;
   const bool inside = s.distance < 0.0;
   if (d2 > band * band) return inside ? 1.0 : 0.0;
-  return alphaNear(p.x(), p.y(), s.point.x(), s.point.y(), d2, inside, delta);
+  return alphaNear(off_x, off_y, d2, inside, delta);
 }
 
 IndexBox sampleRange(const Grid& g, Location loc) {
@@ -168,7 +171,7 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
   if (i1 < i0 || j1 < j0) return;
   const int W = i1 - i0 + 1, H = j1 - j0 + 1;
   best_d2_.assign(static_cast<std::size_t>(W) * H, std::numeric_limits<double>::infinity());
-  best_edge_.assign(best_d2_.size(), -1);
+  best_edge_.assign(best_d2_.size(), -1.0);
 
   // 1. Narrow band: each edge visits only the sample points that can lie within `band` of it. For a
   //    row at height y, its nearest point q on the edge has |q_y - y| <= band, so q lies on the part
@@ -178,6 +181,8 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
     const Vec2& a = poly.x[e];
     const Vec2& b = poly.x[poly.next(e)];
     const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y(), ex = bx - ax, ey = by - ay;
+    const double inv_ee = inverseSquaredLength(ex, ey);
+    const double de = e;  // edge id as a double: same lane width as d2, so the loop vectorises
     const double eylo = std::min(ay, by), eyhi = std::max(ay, by);
     const int jlo = std::max(j0, ceilIndex(jAt(eylo - band - margin)));
     const int jhi = std::min(j1, floorIndex(jAt(eyhi + band + margin)));
@@ -199,13 +204,12 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
       const int ilo = std::max(i0, ceilIndex(iAt(cxlo - r)));
       const int ihi = std::min(i1, floorIndex(iAt(cxhi + r)));
       double* bd = best_d2_.data() + static_cast<std::size_t>(j - j0) * W - i0;
-      int* be = best_edge_.data() + static_cast<std::size_t>(j - j0) * W - i0;
+      double* be = best_edge_.data() + static_cast<std::size_t>(j - j0) * W - i0;
       for (int i = ilo; i <= ihi; ++i) {
-        const double d2 = segmentDistance2(xOf(i), y, ax, ay, bx, by);
-        if (d2 < bd[i]) {
-          bd[i] = d2;
-          be[i] = e;
-        }
+        const double d2 = segmentDistance2(xOf(i), y, ax, ay, ex, ey, inv_ee);
+        const bool closer = d2 < bd[i];
+        bd[i] = closer ? d2 : bd[i];
+        be[i] = closer ? de : be[i];
       }
     }
   }
@@ -253,13 +257,13 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
       const std::size_t k = static_cast<std::size_t>(r) * W + (i - i0);
       const double d2 = best_d2_[k];
       if (d2 <= band2) {
-        const int e = best_edge_[k];
+        const int e = static_cast<int>(best_edge_[k]);
         const Vec2& a = poly.x[e];
         const Vec2& b = poly.x[poly.next(e)];
-        double t = 0.0;
-        segmentDistance2(x, y, a.x(), a.y(), b.x(), b.y(), &t);
-        const double qx = a.x() + t * (b.x() - a.x()), qy = a.y() + t * (b.y() - a.y());
-        const double alpha = alphaNear(x, y, qx, qy, d2, inside, delta);
+        const double ex = b.x() - a.x(), ey = b.y() - a.y();
+        double t, off_x, off_y;  // offset from the nearest surface point
+        segmentDistance2(x, y, a.x(), a.y(), ex, ey, inverseSquaredLength(ex, ey), &t, &off_x, &off_y);
+        const double alpha = alphaNear(off_x, off_y, d2, inside, delta);
         if (!(alpha > 0.0)) continue;  // underflow far outside with a wide band
         out.index.push_back(g.idx(i, j));
         out.alpha.push_back(alpha);

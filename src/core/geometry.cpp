@@ -124,8 +124,9 @@ SurfaceProjection projectToSurface(const SurfacePolygon& poly, const Vec2& p) {
   for (int k = 0; k < poly.size(); ++k) {
     const Vec2& a = poly.x[k];
     const Vec2& b = poly.x[poly.next(k)];
+    const double ex = b.x() - a.x(), ey = b.y() - a.y();
     double t = 0.0;
-    const double d2 = segmentDistance2(p.x(), p.y(), a.x(), a.y(), b.x(), b.y(), &t);
+    const double d2 = segmentDistance2(p.x(), p.y(), a.x(), a.y(), ex, ey, inverseSquaredLength(ex, ey), &t);
     if (d2 < best) {
       best = d2;
       r.edge = k;

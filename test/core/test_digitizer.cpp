@@ -256,8 +256,12 @@ TEST(Digitizer, NarrowBandEqualsBruteForce) {
           for (int i = r.i0; i <= r.i1; ++i) {
             const Vec2 p = g.position(i, j, loc);
             const SurfaceProjection pr = projectToSurface(b, p);
-            const Vec2 n = (p - pr.point).normalized() * (pr.distance < 0 ? -1.0 : 1.0);
-            const double a = pr.distance == 0.0 ? 0.5 : volumeFraction(pr.distance, n, delta);
+            // Direction from the offset that gave the distance (consistent at round-off level).
+            const Vec2& ea = b.x[pr.edge];
+            const Vec2 e = b.x[b.next(pr.edge)] - ea;
+            double t, ox, oy;
+            segmentDistance2(p.x(), p.y(), ea.x(), ea.y(), e.x(), e.y(), inverseSquaredLength(e.x(), e.y()), &t, &ox, &oy);
+            const double a = pr.distance == 0.0 ? 0.5 : volumeFraction(pr.distance, Vec2(ox, oy).normalized(), delta);
             cut = std::max(cut, std::abs(a - dense[g.idx(i, j)]));
           }
         EXPECT_LT(cut, 1.5e-10);

@@ -113,7 +113,7 @@ class Digitizer {
   DigitizerParams params_;
   // Workspace over the band box of the current call, row-major, reused between calls.
   std::vector<double> best_d2_;   ///< squared distance to the nearest edge so far [m^2]
-  std::vector<int> best_edge_;    ///< that edge (-1: none within the band)
+  std::vector<double> best_edge_; ///< that edge as a double (-1: none within the band)
   std::vector<int> row_count_;    ///< scanline crossings per row (prefix sums after counting)
   std::vector<double> crossings_; ///< x of the crossings, grouped by row [m]
 };

@@ -7,6 +7,7 @@
 // counter-clockwise, so the body interior lies on the left of each edge and the outward normal of
 // edge a->b is the tangent turned clockwise, (t_y, -t_x). Lengths in metres, velocities in m/s.
 
+#include <algorithm>
 #include <functional>
 #include <istream>
 #include <string>
@@ -49,17 +50,28 @@ double perimeter(const SurfacePolygon& poly);
 /// boundary may go either way.
 bool contains(const SurfacePolygon& poly, const Vec2& p);
 
-/// Squared distance from p to segment a-b [m^2]; t in [0,1] returns the nearest point a + t (b-a).
-/// Inline so that the digitizer's band loop and brute-force references compute bit-identical values.
-inline double segmentDistance2(double px, double py, double ax, double ay, double bx, double by,
-                               double* t_out = nullptr) {
-  const double ex = bx - ax, ey = by - ay;
-  const double wx = px - ax, wy = py - ay;
+/// Reciprocal squared length of segment (ex, ey) [1/m^2], 0 for a degenerate one.
+inline double inverseSquaredLength(double ex, double ey) {
   const double ee = ex * ex + ey * ey;
-  double t = ee > 0.0 ? (wx * ex + wy * ey) / ee : 0.0;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+  return ee > 0.0 ? 1.0 / ee : 0.0;
+}
+
+/// Squared distance [m^2] from p to the segment from a along e = b - a, given inv_ee =
+/// inverseSquaredLength(e); *t_out in [0,1] gives the nearest point a + t e and (*dx_out, *dy_out)
+/// the offset p - (a + t e) from it, consistent with the returned distance (use these, not p minus a
+/// recomputed nearest point, for directions: near the surface the two differ by round-off that is
+/// large relative to the distance). A reciprocal instead of a division and a branch-free clamp keep
+/// the digitizer's band loop cheap; inline and shared by every caller, so the band loop and the
+/// brute-force references compute bit-identical values.
+inline double segmentDistance2(double px, double py, double ax, double ay, double ex, double ey,
+                               double inv_ee, double* t_out = nullptr, double* dx_out = nullptr,
+                               double* dy_out = nullptr) {
+  const double wx = px - ax, wy = py - ay;
+  const double t = std::min(std::max((wx * ex + wy * ey) * inv_ee, 0.0), 1.0);
   const double dx = wx - t * ex, dy = wy - t * ey;
   if (t_out) *t_out = t;
+  if (dx_out) *dx_out = dx;
+  if (dy_out) *dy_out = dy;
   return dx * dx + dy * dy;
 }
 
