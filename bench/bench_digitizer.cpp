@@ -39,23 +39,23 @@ int main(int argc, char** argv) {
       const auto t1 = std::chrono::steady_clock::now();
       us[r] = std::chrono::duration<double, std::micro>(t1 - t0).count();
     }
-    std::nth_element(us.begin(), us.begin() + reps / 2, us.end());
-    return us[reps / 2];
+    std::sort(us.begin(), us.end());
+    return std::array<double, 2>{us[reps / 2], us[0]};  // median and minimum
   };
-  const double t_all = time([&] { dig.computeAll(foil, g, out); });
-  const double t_center = time([&] { dig.compute(foil, g, Location::Center, out[0]); });
+  const auto t_all = time([&] { dig.computeAll(foil, g, out); });
+  const auto t_center = time([&] { dig.compute(foil, g, Location::Center, out[0]); });
   const RigidMotion pitch{Vec2(0.0, 0.0), 0.5, Vec2(2.75, 3.75)};
   const SolidVelocityFn rigid = [&](const Vec2& p) { return pitch.velocityAt(p); };
-  const double t_cb = time([&] { dig.computeAll(foil, g, out, rigid); });
+  const auto t_cb = time([&] { dig.computeAll(foil, g, out, rigid); });
   dig.computeAll(foil, g, out);
 
   std::printf("NACA 0012, chord 1, AoA -5 deg, %d nodes, grid %dx%d, dx = %.4f (%.0f cells/chord)\n",
               foil.size(), g.nx, g.ny, g.dx, 1.0 / g.dx);
   std::printf("solid points: center %zu, x-faces %zu, y-faces %zu\n", out[0].size(), out[1].size(),
               out[2].size());
-  std::printf("median over %d calls:\n", reps);
-  std::printf("  all three locations           %8.2f us\n", t_all);
-  std::printf("  cell centres only             %8.2f us\n", t_center);
-  std::printf("  all three, rigid v_p callback %8.2f us\n", t_cb);
+  std::printf("over %d calls (median / minimum; the minimum is the figure on a busy machine):\n", reps);
+  std::printf("  all three locations           %8.2f / %8.2f us\n", t_all[0], t_all[1]);
+  std::printf("  cell centres only             %8.2f / %8.2f us\n", t_center[0], t_center[1]);
+  std::printf("  all three, rigid v_p callback %8.2f / %8.2f us\n", t_cb[0], t_cb[1]);
   return 0;
 }

@@ -6,6 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
 namespace ibmfem {
 
 namespace {
@@ -62,8 +66,16 @@ RigidMotion rigidFit(const SurfacePolygon& poly) {
   return m;
 }
 
-int ceilIndex(double s) { return static_cast<int>(std::ceil(s)); }
-int floorIndex(double s) { return static_cast<int>(std::floor(s)); }
+// floor/ceil to int without the libm call std::floor is on baseline x86-64 (no SSE4.1 roundsd):
+// the band loop converts a few ranges per edge and row. Valid for |s| < 2^31.
+inline int floorIndex(double s) {
+  const int k = static_cast<int>(s);  // truncates toward zero
+  return k - (s < k);
+}
+inline int ceilIndex(double s) {
+  const int k = static_cast<int>(s);
+  return k + (s > k);
+}
 
 }  // namespace
 
@@ -154,8 +166,9 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
   // Sample point (i,j) is at x0 + (i + ox) dx: the same expression as Grid::position.
   auto xOf = [&](int i) { return g.x0 + (i + ox) * g.dx; };
   auto yOf = [&](int j) { return g.y0 + (j + oy) * g.dy; };
-  auto iAt = [&](double x) { return (x - g.x0) / g.dx - ox; };  // fractional index of x
-  auto jAt = [&](double y) { return (y - g.y0) / g.dy - oy; };
+  const double inv_dx = 1.0 / g.dx, inv_dy = 1.0 / g.dy;
+  auto iAt = [&](double x) { return (x - g.x0) * inv_dx - ox; };  // fractional index of x
+  auto jAt = [&](double y) { return (y - g.y0) * inv_dy - oy; };
 
   // Box of sample points that can have alpha > 0: the polygon's bounding box grown by the band.
   Vec2 lo = poly.x[0], hi = poly.x[0];
@@ -170,29 +183,43 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
   const int j1 = std::min(range.j1, floorIndex(jAt(hi.y() + band)) + 1);
   if (i1 < i0 || j1 < j0) return;
   const int W = i1 - i0 + 1, H = j1 - j0 + 1;
-  best_d2_.assign(static_cast<std::size_t>(W) * H, std::numeric_limits<double>::infinity());
+  // Rows padded to an even length so that the SSE2 loop below works on aligned pairs (the pad column
+  // is computed but never output).
+  const int Wp = (W + 1) & ~1;
+  best_d2_.assign(static_cast<std::size_t>(Wp) * H, std::numeric_limits<double>::infinity());
   best_edge_.assign(best_d2_.size(), -1.0);
 
   // 1. Narrow band: each edge visits only the sample points that can lie within `band` of it. For a
   //    row at height y, its nearest point q on the edge has |q_y - y| <= band, so q lies on the part
   //    of the edge inside the slab [y - band, y + band], and |p_x - q_x| <= sqrt(band^2 - gap^2).
-  //    Edges go in index order with a strict '<', so ties keep the lowest edge, as projectToSurface.
-  for (int e = 0; e < n; ++e) {
+  //    Edges are visited with a stride (0, 32, 64, ..., 1, 33, ...): consecutive edges of an outline
+  //    cover nearly the same points, and each point's running minimum lives in memory, so in index
+  //    order every update waits for the previous edge's store (a latency chain ~6x slower than the
+  //    arithmetic). Ties are broken explicitly towards the lower edge index, as in projectToSurface.
+  edge_order_.clear();
+  for (int s = 0; s < 32; ++s)
+    for (int e = s; e < n; e += 32) edge_order_.push_back(e);
+  for (const int e : edge_order_) {
     const Vec2& a = poly.x[e];
     const Vec2& b = poly.x[poly.next(e)];
     const double ax = a.x(), ay = a.y(), bx = b.x(), by = b.y(), ex = bx - ax, ey = by - ay;
     const double inv_ee = inverseSquaredLength(ex, ey);
     const double de = e;  // edge id as a double: same lane width as d2, so the loop vectorises
     const double eylo = std::min(ay, by), eyhi = std::max(ay, by);
+    const double exlo = std::min(ax, bx), exhi = std::max(ax, bx);
+    // Clipping to the slab only pays for edges long compared with the band (coarse outlines); the
+    // ~Delta/2 edges of a typical outline use their whole x-range.
+    const bool clip = eyhi - eylo > band;
+    const double inv_ey = clip ? 1.0 / ey : 0.0;
     const int jlo = std::max(j0, ceilIndex(jAt(eylo - band - margin)));
     const int jhi = std::min(j1, floorIndex(jAt(eyhi + band + margin)));
     for (int j = jlo; j <= jhi; ++j) {
       const double y = yOf(j);
       const double gap = y < eylo ? eylo - y : (y > eyhi ? y - eyhi : 0.0);
       if (gap > band + margin) continue;
-      double cxlo = std::min(ax, bx), cxhi = std::max(ax, bx);
-      if (ey != 0.0) {  // clip the edge to the slab
-        const double ta = (y - band - ay) / ey, tb = (y + band - ay) / ey;
+      double cxlo = exlo, cxhi = exhi;
+      if (clip) {  // the part of the edge inside the slab [y - band, y + band]
+        const double ta = (y - band - ay) * inv_ey, tb = (y + band - ay) * inv_ey;
         const double tlo = std::max(0.0, std::min(ta, tb) - 1e-12);
         const double thi = std::min(1.0, std::max(ta, tb) + 1e-12);
         if (tlo <= thi) {
@@ -200,14 +227,47 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
           cxhi = std::max(ax + tlo * ex, ax + thi * ex);
         }
       }
-      const double r = std::sqrt(std::max(0.0, band2 - gap * gap)) + margin;
+      const double r = (gap > 0.0 ? std::sqrt(std::max(0.0, band2 - gap * gap)) : band) + margin;
       const int ilo = std::max(i0, ceilIndex(iAt(cxlo - r)));
       const int ihi = std::min(i1, floorIndex(iAt(cxhi + r)));
-      double* bd = best_d2_.data() + static_cast<std::size_t>(j - j0) * W - i0;
-      double* be = best_edge_.data() + static_cast<std::size_t>(j - j0) * W - i0;
-      for (int i = ilo; i <= ihi; ++i) {
+      double* bd = best_d2_.data() + static_cast<std::size_t>(j - j0) * Wp - i0;
+      double* be = best_edge_.data() + static_cast<std::size_t>(j - j0) * Wp - i0;
+      int i = ilo;
+#ifdef __SSE2__
+      // Two sample points at a time with branch-free selects: which edge is closer is unpredictable,
+      // and the mispredicted branches of the scalar loop cost more than the arithmetic. The same
+      // IEEE operations in the same order as segmentDistance2, so d2 is bit-identical to it.
+      // Pairs start at an even offset from i0, so consecutive edges load and store the same aligned
+      // 16-byte slots (a load straddling two earlier stores defeats store forwarding and stalls).
+      // That may take in one point just outside [ilo, ihi]: harmless, the min only gets more exact
+      // (the edge nearest a band point always covers it, so the result is unchanged).
+      i = i0 + ((ilo - i0) & ~1);
+      const __m128d v_ax = _mm_set1_pd(ax), v_ex = _mm_set1_pd(ex), v_ey = _mm_set1_pd(ey);
+      const __m128d v_inv = _mm_set1_pd(inv_ee), v_de = _mm_set1_pd(de);
+      const __m128d v_wy = _mm_set1_pd(y - ay), v_ox = _mm_set1_pd(ox);
+      const __m128d v_x0 = _mm_set1_pd(g.x0), v_dx = _mm_set1_pd(g.dx);
+      const __m128d v_zero = _mm_setzero_pd(), v_one = _mm_set1_pd(1.0);
+      const __m128d v_wyey = _mm_mul_pd(v_wy, v_ey);
+      for (; i <= ihi; i += 2) {
+        const __m128d fi = _mm_cvtepi32_pd(_mm_set_epi32(0, 0, i + 1, i));
+        const __m128d px = _mm_add_pd(v_x0, _mm_mul_pd(_mm_add_pd(fi, v_ox), v_dx));  // xOf(i)
+        const __m128d wx = _mm_sub_pd(px, v_ax);
+        __m128d t = _mm_mul_pd(_mm_add_pd(_mm_mul_pd(wx, v_ex), v_wyey), v_inv);
+        t = _mm_min_pd(_mm_max_pd(t, v_zero), v_one);
+        const __m128d ddx = _mm_sub_pd(wx, _mm_mul_pd(t, v_ex));
+        const __m128d ddy = _mm_sub_pd(v_wy, _mm_mul_pd(t, v_ey));
+        const __m128d d2 = _mm_add_pd(_mm_mul_pd(ddx, ddx), _mm_mul_pd(ddy, ddy));
+        const __m128d old = _mm_load_pd(bd + i), old_e = _mm_load_pd(be + i);
+        // closer = d2 < old || (d2 == old && e < old_e); old_e = -1 (none) never loses a tie.
+        const __m128d closer = _mm_or_pd(_mm_cmplt_pd(d2, old),
+                                         _mm_and_pd(_mm_cmpeq_pd(d2, old), _mm_cmplt_pd(v_de, old_e)));
+        _mm_store_pd(bd + i, _mm_min_pd(d2, old));  // equal on ties, so min is exact
+        _mm_store_pd(be + i, _mm_or_pd(_mm_and_pd(closer, v_de), _mm_andnot_pd(closer, old_e)));
+      }
+#endif
+      for (; i <= ihi; ++i) {
         const double d2 = segmentDistance2(xOf(i), y, ax, ay, ex, ey, inv_ee);
-        const bool closer = d2 < bd[i];
+        const bool closer = d2 < bd[i] || (d2 == bd[i] && de < be[i]);
         bd[i] = closer ? d2 : bd[i];
         be[i] = closer ? de : be[i];
       }
@@ -254,7 +314,7 @@ void Digitizer::compute(const SurfacePolygon& poly, const Grid& g, Location loc,
         inside = !inside;
         ++c;
       }
-      const std::size_t k = static_cast<std::size_t>(r) * W + (i - i0);
+      const std::size_t k = static_cast<std::size_t>(r) * Wp + (i - i0);
       const double d2 = best_d2_[k];
       if (d2 <= band2) {
         const int e = static_cast<int>(best_edge_[k]);

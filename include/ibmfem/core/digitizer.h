@@ -114,6 +114,7 @@ class Digitizer {
   // Workspace over the band box of the current call, row-major, reused between calls.
   std::vector<double> best_d2_;   ///< squared distance to the nearest edge so far [m^2]
   std::vector<double> best_edge_; ///< that edge as a double (-1: none within the band)
+  std::vector<int> edge_order_;   ///< order in which the band loop visits the edges
   std::vector<int> row_count_;    ///< scanline crossings per row (prefix sums after counting)
   std::vector<double> crossings_; ///< x of the crossings, grouped by row [m]
 };
