@@ -1,0 +1,42 @@
+#pragma once
+// External force vector F of eq. 2.26: consistent surface (edge) loads and volume (body) forces.
+// Tractions are in Pa (N/m^2); body forces in N/m^3; the nodal forces returned are in N (per
+// `thickness` metres of depth), in the interleaved dof layout of mesh.h.
+
+#include <functional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ibmfem/core/solid/mesh.h"
+
+namespace ibmfem {
+namespace solid {
+
+/// Consistent nodal forces of a traction that varies linearly along each edge between its nodal
+/// values: integral of N^T t over the edge (eq. 2.26, first sum), i.e. for an edge of length l
+/// f_a = t l (2 t_a + t_b) / 6, f_b = t l (t_a + 2 t_b) / 6 (t = thickness).
+/// `edges` are node pairs; `traction(node)` gives the traction at that node.
+Eigen::VectorXd edgeLoads(const Mesh& mesh, const std::vector<Edge>& edges,
+                          const std::function<Vec2(int node)>& traction, double thickness = 1.0);
+
+/// The same over the closed outer boundary loop: `traction[i]` is the traction at node
+/// mesh.outerBoundary()[i] (what the fluid coupling computes at the surface markers, eq. 2.28).
+Eigen::VectorXd consistentEdgeLoads(const Mesh& mesh, const std::vector<Vec2>& traction,
+                                    double thickness = 1.0);
+
+/// Consistent nodal forces of a uniform body force f [N/m^3] (eq. 2.26, second sum): each node
+/// of an element gets f A t / 3.
+Eigen::VectorXd bodyForceLoads(const Mesh& mesh, const Vec2& f, double thickness = 1.0);
+
+/// Consistent nodal forces of a body force given per node and interpolated linearly, e.g. the
+/// immersed-boundary interaction force density: F = M_rho=1 f (the consistent-mass integral).
+Eigen::VectorXd bodyForceLoads(const Mesh& mesh, const std::vector<Vec2>& f_nodal,
+                               double thickness = 1.0);
+
+/// Boundary edges of the outer loop whose both nodes lie within `tolerance` of the segment a-b.
+std::vector<Edge> edgesOnSegment(const Mesh& mesh, const Vec2& a, const Vec2& b,
+                                 double tolerance = 1e-9);
+
+}  // namespace solid
+}  // namespace ibmfem

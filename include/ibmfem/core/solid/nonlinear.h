@@ -1,0 +1,33 @@
+#pragma once
+// Geometrically nonlinear total-Lagrangian St. Venant-Kirchhoff model on the same CST mesh:
+// F = I + grad_X u, Green strain E = (F^T F - I)/2, second Piola-Kirchhoff stress S = D : E with the
+// linear D of elasticity.h (so small strains give back linear elasticity), internal force
+// f_int = sum_e t A_0 B_NL^T S. It is exact for large rotations, which is what a flexible airfoil
+// or a cantilever under a large tip load needs; strains should still stay moderate (SVK softens
+// unphysically in strong compression).
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "ibmfem/core/solid/elasticity.h"
+
+namespace ibmfem {
+namespace solid {
+
+/// Internal (elastic) force vector f_int(u) [N], full dofs.
+Eigen::VectorXd svkInternalForce(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u);
+/// Consistent tangent K_T = d f_int / du: material part B_NL^T D B_NL plus the geometric (initial
+/// stress) part grad N_a . S . grad N_b I. Same sparsity pattern as assembleStiffness().
+Eigen::SparseMatrix<double> svkTangent(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u);
+/// Stored energy t A_0 (E : D : E)/2 summed over elements [J].
+double svkStrainEnergy(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u);
+
+struct NewtonParams {
+  int max_iterations = 30;
+  /// Converged when |R| <= tolerance (|F| + |f_int|) and |du| <= tolerance |u| (+1e-30).
+  double tolerance = 1e-10;
+  void validate() const;
+};
+
+}  // namespace solid
+}  // namespace ibmfem

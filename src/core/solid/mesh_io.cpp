@@ -1,0 +1,206 @@
+#include "ibmfem/core/solid/mesh_io.h"
+
+#include <gmsh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "ibmfem/core/solid/mesh_quality.h"
+
+namespace ibmfem {
+namespace solid {
+namespace {
+
+// Gmsh keeps global state: one session at a time, always finalised (even when meshing throws).
+std::mutex& gmshMutex() {
+  static std::mutex m;
+  return m;
+}
+
+class GmshSession {
+ public:
+  GmshSession() : lock_(gmshMutex()) {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 0);
+  }
+  ~GmshSession() { gmsh::finalize(); }
+  GmshSession(const GmshSession&) = delete;
+  GmshSession& operator=(const GmshSession&) = delete;
+
+ private:
+  std::lock_guard<std::mutex> lock_;
+};
+
+// Collects all nodes and 3-node triangles of the current Gmsh model into a Mesh; node order follows
+// Gmsh's tags (polygon points first, since they were created first).
+Mesh extractMesh() {
+  std::vector<std::size_t> tags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(tags, coords, param, -1, -1, true, false);
+  std::vector<std::pair<std::size_t, Vec2>> tagged;
+  for (size_t i = 0; i < tags.size(); ++i) tagged.push_back({tags[i], Vec2(coords[3 * i], coords[3 * i + 1])});
+  std::sort(tagged.begin(), tagged.end(), [](auto& a, auto& b) { return a.first < b.first; });
+  Mesh m;
+  std::unordered_map<std::size_t, int> index;
+  for (auto& tv : tagged) {
+    if (index.count(tv.first)) continue;
+    index[tv.first] = m.numNodes();
+    m.nodes.push_back(tv.second);
+  }
+  std::vector<std::size_t> elem_tags, elem_nodes;
+  gmsh::model::mesh::getElementsByType(2, elem_tags, elem_nodes);  // type 2: 3-node triangle
+  for (size_t e = 0; e + 2 < elem_nodes.size(); e += 3)
+    m.triangles.push_back({index.at(elem_nodes[e]), index.at(elem_nodes[e + 1]), index.at(elem_nodes[e + 2])});
+  // Drop nodes no triangle uses (e.g. stray geometry points), keeping order.
+  std::vector<int> remap(m.numNodes(), -1);
+  for (auto& t : m.triangles) for (int i : t) remap[i] = 0;
+  std::vector<Vec2> kept;
+  for (int i = 0; i < m.numNodes(); ++i)
+    if (remap[i] == 0) remap[i] = static_cast<int>(kept.size()), kept.push_back(m.nodes[i]);
+  m.nodes = std::move(kept);
+  for (auto& t : m.triangles) for (int& i : t) i = remap[i];
+  return m;
+}
+
+std::vector<std::string> dataLines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open mesh file " + path);
+  std::vector<std::string> lines;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r") != std::string::npos) lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
+void PolygonMeshOptions::validate() const {
+  if (!(element_size > 0.0) || !std::isfinite(element_size))
+    throw std::invalid_argument("PolygonMeshOptions.element_size: must be positive and finite");
+  if (algorithm < 1 || algorithm > 11)
+    throw std::invalid_argument("PolygonMeshOptions.algorithm: not a Gmsh 2D algorithm id");
+}
+
+Mesh meshPolygon(const std::vector<Vec2>& outline, const PolygonMeshOptions& options) {
+  options.validate();
+  const int n = static_cast<int>(outline.size());
+  if (n < 3) throw std::invalid_argument("meshPolygon: outline needs at least 3 vertices");
+  double area2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Vec2 &p = outline[i], &q = outline[(i + 1) % n];
+    area2 += p.x() * q.y() - q.x() * p.y();
+  }
+  if (!(area2 > 0.0)) throw std::invalid_argument("meshPolygon: outline must be counter-clockwise");
+  Mesh m;
+  {
+    GmshSession session;
+    gmsh::model::add("ibmfem_solid");
+    gmsh::option::setNumber("Mesh.Algorithm", options.algorithm);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", options.element_size);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
+    std::vector<int> pts, lines;
+    for (int i = 0; i < n; ++i) {
+      // Local size at a vertex: its neighbouring segment lengths, so a cosine-spaced outline stays
+      // graded into the interior; capped by element_size.
+      const double h = 0.5 * ((outline[i] - outline[(i + n - 1) % n]).norm() +
+                              (outline[(i + 1) % n] - outline[i]).norm());
+      pts.push_back(gmsh::model::geo::addPoint(outline[i].x(), outline[i].y(), 0.0,
+                                               std::min(h, options.element_size)));
+    }
+    for (int i = 0; i < n; ++i) lines.push_back(gmsh::model::geo::addLine(pts[i], pts[(i + 1) % n]));
+    const int loop = gmsh::model::geo::addCurveLoop(lines);
+    const int surf = gmsh::model::geo::addPlaneSurface({loop});
+    std::vector<int> embedded;
+    for (const Vec2& p : options.embedded_points)
+      embedded.push_back(gmsh::model::geo::addPoint(p.x(), p.y(), 0.0, options.element_size));
+    if (!options.refine_boundary)
+      for (int l : lines) gmsh::model::geo::mesh::setTransfiniteCurve(l, 2);
+    gmsh::model::geo::synchronize();
+    if (!embedded.empty()) gmsh::model::mesh::embed(0, embedded, 2, surf);
+    gmsh::model::mesh::generate(2);
+    m = extractMesh();
+  }
+  // Gmsh orients triangles by the surface normal; a clockwise result is a convention, not an
+  // inversion, so flip all of them consistently.
+  if (!m.triangles.empty() && signedArea(m, 0) < 0.0)
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+  validateMesh(m);
+  return m;
+}
+
+Mesh meshPolygonWithNodeCount(const std::vector<Vec2>& outline, int target_nodes,
+                              PolygonMeshOptions options) {
+  // Bracket in log(size): the node count falls monotonically (up to Gmsh's noise) with size.
+  double perimeter = 0.0;
+  for (size_t i = 0; i < outline.size(); ++i)
+    perimeter += (outline[(i + 1) % outline.size()] - outline[i]).norm();
+  double lo = perimeter / std::max<size_t>(outline.size(), 1) / 8.0, hi = perimeter;
+  Mesh best;
+  int best_err = -1;
+  for (int it = 0; it < 40 && hi / lo > 1.0 + 1e-4; ++it) {
+    options.element_size = std::sqrt(lo * hi);
+    Mesh m = meshPolygon(outline, options);
+    const int count = m.numNodes();
+    const int err = std::abs(count - target_nodes);
+    if (best_err < 0 || err < best_err) best_err = err, best = std::move(m);
+    if (err == 0) break;
+    if (count > target_nodes) lo = options.element_size; else hi = options.element_size;
+  }
+  return best;
+}
+
+Mesh readTriangleMesh(const std::string& node_file, const std::string& ele_file) {
+  Mesh m;
+  const auto node_lines = dataLines(node_file);
+  if (node_lines.empty()) throw std::runtime_error(node_file + ": empty");
+  int n = 0, dim = 0;
+  std::istringstream(node_lines[0]) >> n >> dim;
+  if (n <= 0 || dim != 2 || static_cast<int>(node_lines.size()) < n + 1)
+    throw std::runtime_error(node_file + ": bad header or too few node lines");
+  std::vector<long> ids(n);
+  for (int i = 0; i < n; ++i) {
+    std::istringstream ls(node_lines[i + 1]);
+    double x, y;
+    if (!(ls >> ids[i] >> x >> y)) throw std::runtime_error(node_file + ": bad node line " + std::to_string(i + 1));
+    m.nodes.emplace_back(x, y);
+  }
+  const long base = *std::min_element(ids.begin(), ids.end());  // Triangle writes 0- or 1-based
+  const auto ele_lines = dataLines(ele_file);
+  if (ele_lines.empty()) throw std::runtime_error(ele_file + ": empty");
+  int ne = 0, per = 0;
+  std::istringstream(ele_lines[0]) >> ne >> per;
+  if (ne <= 0 || per < 3 || static_cast<int>(ele_lines.size()) < ne + 1)
+    throw std::runtime_error(ele_file + ": bad header or too few element lines");
+  for (int e = 0; e < ne; ++e) {
+    std::istringstream ls(ele_lines[e + 1]);
+    long id, a, b, c;
+    if (!(ls >> id >> a >> b >> c)) throw std::runtime_error(ele_file + ": bad element line " + std::to_string(e + 1));
+    m.triangles.push_back({static_cast<int>(a - base), static_cast<int>(b - base), static_cast<int>(c - base)});
+  }
+  validateMesh(m);
+  return m;
+}
+
+Mesh readGmshMesh(const std::string& msh_file) {
+  if (!std::ifstream(msh_file)) throw std::runtime_error("cannot open mesh file " + msh_file);
+  Mesh m;
+  {
+    GmshSession session;
+    gmsh::open(msh_file);
+    m = extractMesh();
+  }
+  validateMesh(m);
+  return m;
+}
+
+}  // namespace solid
+}  // namespace ibmfem

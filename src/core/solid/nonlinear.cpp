@@ -1,0 +1,101 @@
+#include "ibmfem/core/solid/nonlinear.h"
+
+#include <stdexcept>
+#include <vector>
+
+namespace ibmfem {
+namespace solid {
+namespace {
+
+struct ElementKinematics {
+  Eigen::Matrix<double, 3, 2> g;  // dN_a/dX
+  Eigen::Matrix2d F;              // deformation gradient
+  Eigen::Vector3d E;              // Green strain, Voigt [E11, E22, 2 E12]
+  double area;
+};
+
+ElementKinematics kinematics(const Mesh& mesh, int e, const Eigen::VectorXd& u) {
+  const Triangle& t = mesh.triangles[e];
+  ElementKinematics k;
+  k.g = shapeGradients(mesh.nodes[t[0]], mesh.nodes[t[1]], mesh.nodes[t[2]]);
+  k.area = signedArea(mesh, e);
+  k.F = Eigen::Matrix2d::Identity();
+  for (int a = 0; a < 3; ++a) k.F += u.segment<2>(2 * t[a]) * k.g.row(a);
+  const Eigen::Matrix2d C = k.F.transpose() * k.F;
+  k.E << 0.5 * (C(0, 0) - 1.0), 0.5 * (C(1, 1) - 1.0), C(0, 1);
+  return k;
+}
+
+// B_NL: dE (Voigt) = B_NL du_e; row J of dE_JJ is sum_i F_iJ dN/dX_J du_i.
+Matrix3x6 nonlinearB(const ElementKinematics& k) {
+  Matrix3x6 B;
+  for (int a = 0; a < 3; ++a) {
+    const double bx = k.g(a, 0), by = k.g(a, 1);
+    for (int i = 0; i < 2; ++i) {
+      B(0, 2 * a + i) = k.F(i, 0) * bx;
+      B(1, 2 * a + i) = k.F(i, 1) * by;
+      B(2, 2 * a + i) = k.F(i, 0) * by + k.F(i, 1) * bx;
+    }
+  }
+  return B;
+}
+
+}  // namespace
+
+void NewtonParams::validate() const {
+  if (max_iterations < 1) throw std::invalid_argument("NewtonParams.max_iterations: must be >= 1");
+  if (!(tolerance > 0.0) || tolerance >= 1.0)
+    throw std::invalid_argument("NewtonParams.tolerance: must be in (0, 1)");
+}
+
+Eigen::VectorXd svkInternalForce(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
+  const Eigen::Matrix3d D = constitutiveMatrix(mat);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(mesh.numDofs());
+  for (int e = 0; e < mesh.numTriangles(); ++e) {
+    const ElementKinematics k = kinematics(mesh, e, u);
+    const Eigen::Matrix<double, 6, 1> fe = mat.thickness * k.area * nonlinearB(k).transpose() * (D * k.E);
+    const Triangle& t = mesh.triangles[e];
+    for (int a = 0; a < 3; ++a) f.segment<2>(2 * t[a]) += fe.segment<2>(2 * a);
+  }
+  return f;
+}
+
+Eigen::SparseMatrix<double> svkTangent(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
+  const Eigen::Matrix3d D = constitutiveMatrix(mat);
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(36 * mesh.triangles.size());
+  for (int e = 0; e < mesh.numTriangles(); ++e) {
+    const ElementKinematics k = kinematics(mesh, e, u);
+    const Matrix3x6 B = nonlinearB(k);
+    const Eigen::Vector3d s = D * k.E;  // S11, S22, S12
+    Eigen::Matrix2d S;
+    S << s[0], s[2], s[2], s[1];
+    Matrix6 ke = B.transpose() * D * B;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const double geo = k.g.row(a) * S * k.g.row(b).transpose();
+        ke(2 * a, 2 * b) += geo;
+        ke(2 * a + 1, 2 * b + 1) += geo;
+      }
+    ke *= mat.thickness * k.area;
+    const Triangle& t = mesh.triangles[e];
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < 6; ++j) trip.emplace_back(2 * t[i / 2] + i % 2, 2 * t[j / 2] + j % 2, ke(i, j));
+  }
+  Eigen::SparseMatrix<double> K(mesh.numDofs(), mesh.numDofs());
+  K.setFromTriplets(trip.begin(), trip.end());
+  return K;
+}
+
+double svkStrainEnergy(const Mesh& mesh, const Material& mat, const Eigen::VectorXd& u) {
+  const Eigen::Matrix3d D = constitutiveMatrix(mat);
+  double w = 0.0;
+  for (int e = 0; e < mesh.numTriangles(); ++e) {
+    const ElementKinematics k = kinematics(mesh, e, u);
+    w += 0.5 * mat.thickness * k.area * k.E.dot(D * k.E);
+  }
+  return w;
+}
+
+}  // namespace solid
+}  // namespace ibmfem
