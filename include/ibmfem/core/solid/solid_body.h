@@ -1,0 +1,149 @@
+#pragma once
+// ElasticBody: the facade the fluid-structure coupling drives. It owns the mesh, the constrained
+// matrices and the time integrator, and exposes the surface (boundary nodes, current positions and
+// velocities), one-step advance under nodal forces, energies, modes, and state save/restore so a
+// strongly coupled step can be redone from the same state.
+//
+// Units: SI; forces are per `Material::thickness` of depth (per metre of span by default).
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include "ibmfem/core/solid/constraints.h"
+#include "ibmfem/core/solid/elasticity.h"
+#include "ibmfem/core/solid/mesh.h"
+#include "ibmfem/core/solid/modal.h"
+#include "ibmfem/core/solid/nonlinear.h"
+#include "ibmfem/core/solid/time_integration.h"
+
+namespace ibmfem {
+namespace solid {
+
+/// Linear small-strain elasticity (thesis, default) or total-Lagrangian St. Venant-Kirchhoff.
+enum class Kinematics { Linear, NonlinearSVK };
+
+struct ElasticBodyParams {
+  Material material;
+  bool lumped_mass = false;
+  Kinematics kinematics = Kinematics::Linear;
+  IntegratorParams integrator;
+  /// C = f_m M + f_k K (eq. 2.30). In the nonlinear model K is the initial (linear) stiffness.
+  RayleighDamping damping;
+  NewtonParams newton;
+  /// A linear run whose largest strain or rotation [-] exceeds this warns that the scene needs the
+  /// nonlinear model (linear elasticity is not rotation invariant: ~5% is where it visibly fails).
+  double nonlinearity_threshold = 0.05;
+  void validate() const;
+};
+
+/// Full (2n-dof) dynamic state; what the strong coupling saves before a step and restores to redo it.
+struct State {
+  Eigen::VectorXd z, zdot, zddot;  ///< displacement [m], velocity [m/s], acceleration [m/s^2]
+  Eigen::VectorXd f;               ///< nodal load [N] at time t
+  double t = 0.0;                  ///< [s]
+};
+
+/// Displacement history of a material point (interpolated in its reference triangle).
+struct TrackedPoint {
+  Vec2 reference;
+  PointLocation location;
+  std::vector<double> t;
+  std::vector<Vec2> displacement;
+};
+
+class ElasticBody {
+ public:
+  /// Validates mesh and parameters; assembles K and M, applies the constraints. An unconstrained
+  /// body is allowed (free flight) as long as M is used in the effective stiffness.
+  ElasticBody(Mesh mesh, const Constraints& constraints, const ElasticBodyParams& params);
+
+  const Mesh& mesh() const { return mesh_; }
+  const ElasticBodyParams& params() const { return params_; }
+  /// Ordered outer boundary loop (counter-clockwise node indices): the surface markers.
+  const std::vector<int>& boundaryNodes() const { return mesh_.outerBoundary(); }
+  /// Current positions X + z of all nodes [m].
+  std::vector<Vec2> positions() const;
+  /// Current velocities of all nodes [m/s].
+  std::vector<Vec2> velocities() const;
+  Eigen::VectorXd displacement() const { return dofs_.expand(state_.z); }
+  double time() const { return state_.t; }
+
+  /// One time step t -> t + dt under the nodal forces (full 2n vector, at t + dt) plus whatever was
+  /// accumulated by applySurfaceTraction()/applyBodyForce() since the last step (then cleared).
+  /// Throws std::runtime_error naming the cause (NaN, inverted element, Newton failure); the state
+  /// is then left unchanged.
+  void advance(double dt, const Eigen::VectorXd& nodal_forces);
+  void advance(double dt);
+  /// Consistent nodal forces of a traction [Pa] given per outer boundary node (eq. 2.26, 2.28).
+  Eigen::VectorXd surfaceTractionForces(const std::vector<Vec2>& traction) const;
+  /// Accumulates surface traction (per boundary node) / uniform body force [N/m^3] for the next step.
+  void applySurfaceTraction(const std::vector<Vec2>& traction);
+  void applyBodyForce(const Vec2& f);
+
+  /// Static equilibrium K z = F (linear) or f_int(z) = F by Newton with `load_steps` increments;
+  /// sets the state to it at rest. Returns the displacement (full).
+  Eigen::VectorXd solveStatic(const Eigen::VectorXd& nodal_forces, int load_steps = 1);
+  /// Sets displacement and velocity (full vectors; fixed dofs ignored) with zero load and the
+  /// acceleration that is in equilibrium with them.
+  void setInitialConditions(const Eigen::VectorXd& z, const Eigen::VectorXd& zdot);
+
+  double kineticEnergy() const;  ///< z'^T M z' / 2 [J]
+  double strainEnergy() const;   ///< z^T K z / 2 (linear) or SVK stored energy [J]
+  double maxStrain() const;      ///< largest principal (Green, if nonlinear) strain magnitude [-]
+  DeformationMeasure deformation() const;
+
+  /// Lowest k natural frequencies and modes of the constrained, undeformed body (full dofs).
+  ModalResult modes(int k) const;
+
+  State state() const;
+  void restore(const State& s);
+
+  /// Cheap change of E: K scales with E, so only the effective stiffness is refactored.
+  void setYoungsModulus(double E);
+  void setDamping(const RayleighDamping& damping);
+
+  /// Tracks a material point (reference position [m]); returns its id. Sampled now and after every
+  /// step; restore() drops samples later than the restored time.
+  int addTrackedPoint(const Vec2& p);
+  const TrackedPoint& trackedPoint(int id) const { return tracked_.at(id); }
+  Vec2 displacementAt(const PointLocation& loc) const;
+
+  /// Called once (with a message) when a linear run first exceeds nonlinearity_threshold.
+  void setWarningCallback(std::function<void(const std::string&)> cb) { warn_ = std::move(cb); }
+  bool needsNonlinearModel() const { return needs_nonlinear_; }
+
+  /// Reduced (constrained) matrices, unscaled by setYoungsModulus for K.
+  const Eigen::SparseMatrix<double>& reducedStiffness() const { return K_; }
+  const Eigen::SparseMatrix<double>& reducedMass() const { return M_; }
+  const DofMap& dofMap() const { return dofs_; }
+  int factorizations() const;
+
+ private:
+  Material currentMaterial() const;
+  void stepNonlinear(DynamicState& s, double dt, const Eigen::VectorXd& f_next) const;
+  Eigen::VectorXd newtonStatic(const Eigen::VectorXd& x0, const Eigen::VectorXd& F) const;
+  void checkState(const DynamicState& s) const;
+  void afterStep();
+
+  Mesh mesh_;
+  ElasticBodyParams params_;
+  DofMap dofs_;
+  Eigen::SparseMatrix<double> K_, M_;  // reduced; K_ at the reference E
+  double E_ref_;
+  std::unique_ptr<LinearIntegrator> integrator_;
+  DynamicState state_;  // reduced
+  Eigen::VectorXd pending_;  // full
+  std::vector<TrackedPoint> tracked_;
+  std::function<void(const std::string&)> warn_;
+  bool needs_nonlinear_ = false;
+  mutable int nonlinear_factorizations_ = 0;
+};
+
+}  // namespace solid
+}  // namespace ibmfem
