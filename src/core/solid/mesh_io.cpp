@@ -106,7 +106,8 @@ Mesh meshPolygon(const std::vector<Vec2>& outline, const PolygonMeshOptions& opt
     gmsh::model::add("ibmfem_solid");
     gmsh::option::setNumber("Mesh.Algorithm", options.algorithm);
     gmsh::option::setNumber("Mesh.MeshSizeMax", options.element_size);
-    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", options.grade_from_boundary ? 1 : 0);
+    gmsh::option::setNumber("Mesh.MeshSizeFromPoints", options.grade_from_boundary ? 1 : 0);
     std::vector<int> pts, lines;
     for (int i = 0; i < n; ++i) {
       // Local size at a vertex: its neighbouring segment lengths, so a cosine-spaced outline stays
@@ -139,21 +140,29 @@ Mesh meshPolygon(const std::vector<Vec2>& outline, const PolygonMeshOptions& opt
 
 Mesh meshPolygonWithNodeCount(const std::vector<Vec2>& outline, int target_nodes,
                               PolygonMeshOptions options) {
-  // Bracket in log(size): the node count falls monotonically (up to Gmsh's noise) with size.
-  double perimeter = 0.0;
-  for (size_t i = 0; i < outline.size(); ++i)
-    perimeter += (outline[(i + 1) % outline.size()] - outline[i]).norm();
-  double lo = perimeter / std::max<size_t>(outline.size(), 1) / 8.0, hi = perimeter;
+  // Bisection in log(size): the node count falls (up to Gmsh's noise) as the size grows. With the
+  // interior graded from the outline spacing the count cannot drop below what the outline
+  // implies, so the ungraded variant (uniform interior size) is tried as well; the closer wins.
+  double perimeter = 0.0, area2 = 0.0;
+  for (size_t i = 0; i < outline.size(); ++i) {
+    const Vec2 &p = outline[i], &q = outline[(i + 1) % outline.size()];
+    perimeter += (q - p).norm();
+    area2 += p.x() * q.y() - q.x() * p.y();
+  }
   Mesh best;
   int best_err = -1;
-  for (int it = 0; it < 40 && hi / lo > 1.0 + 1e-4; ++it) {
-    options.element_size = std::sqrt(lo * hi);
-    Mesh m = meshPolygon(outline, options);
-    const int count = m.numNodes();
-    const int err = std::abs(count - target_nodes);
-    if (best_err < 0 || err < best_err) best_err = err, best = std::move(m);
-    if (err == 0) break;
-    if (count > target_nodes) lo = options.element_size; else hi = options.element_size;
+  for (bool graded : {true, false}) {
+    options.grade_from_boundary = graded;
+    double lo = 0.05 * std::sqrt(0.5 * std::abs(area2) / std::max(target_nodes, 1)), hi = perimeter;
+    for (int it = 0; it < 40 && hi / lo > 1.0 + 1e-3; ++it) {
+      options.element_size = std::sqrt(lo * hi);
+      Mesh m = meshPolygon(outline, options);
+      const int count = m.numNodes();
+      const int err = std::abs(count - target_nodes);
+      if (best_err < 0 || err < best_err) best_err = err, best = std::move(m);
+      if (err == 0) return best;
+      if (count > target_nodes) lo = options.element_size; else hi = options.element_size;
+    }
   }
   return best;
 }

@@ -21,6 +21,9 @@ struct PolygonMeshOptions {
   /// (the surface markers then coincide with the given outline). true: Gmsh may add nodes on the
   /// polygon's edges where they are longer than element_size.
   bool refine_boundary = false;
+  /// true: element sizes grow from the outline's vertex spacing into the interior (Gmsh's
+  /// MeshSizeFromPoints/ExtendFromBoundary). false: uniform element_size inside (coarser interior).
+  bool grade_from_boundary = true;
   /// Gmsh 2D algorithm (Mesh.Algorithm): 5 Delaunay, 6 Frontal-Delaunay, 8 quads-Delaunay...
   int algorithm = 6;
   void validate() const;
@@ -33,7 +36,7 @@ Mesh meshPolygon(const std::vector<Vec2>& outline, const PolygonMeshOptions& opt
 
 /// Picks element_size by bisection so that the mesh has about `target_nodes` nodes (e.g. 293 for
 /// the thesis's NACA 0012 mesh, Table 4.2), and returns that mesh. Fewer nodes than the outline
-/// plus embedded points cannot be reached; the coarsest mesh is returned then.
+/// plus embedded points cannot be reached; the closest mesh found is returned.
 Mesh meshPolygonWithNodeCount(const std::vector<Vec2>& outline, int target_nodes,
                               PolygonMeshOptions options = {});
 
