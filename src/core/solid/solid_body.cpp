@@ -103,18 +103,20 @@ void ElasticBody::afterStep() {
     tp.t.push_back(state_.t);
     tp.displacement.push_back(displacementAt(tp.location));
   }
-  if (params_.kinematics == Kinematics::Linear && !needs_nonlinear_) {
-    const DeformationMeasure d = deformation();
-    if (std::max(d.max_strain, d.max_rotation) > params_.nonlinearity_threshold) {
-      needs_nonlinear_ = true;
-      if (warn_) {
-        std::ostringstream msg;
-        msg << "linear elasticity out of range at t = " << state_.t << " s: strain " << d.max_strain
-            << ", rotation " << d.max_rotation << " rad in element " << d.element << " exceed "
-            << params_.nonlinearity_threshold << "; this scene needs Kinematics::NonlinearSVK";
-        warn_(msg.str());
-      }
-    }
+  checkNonlinearity();
+}
+
+void ElasticBody::checkNonlinearity() {
+  if (params_.kinematics != Kinematics::Linear || needs_nonlinear_) return;
+  const DeformationMeasure d = deformation();
+  if (std::max(d.max_strain, d.max_rotation) <= params_.nonlinearity_threshold) return;
+  needs_nonlinear_ = true;
+  if (warn_) {
+    std::ostringstream msg;
+    msg << "linear elasticity out of range at t = " << state_.t << " s: strain " << d.max_strain
+        << ", rotation " << d.max_rotation << " rad in element " << d.element << " exceed "
+        << params_.nonlinearity_threshold << "; this scene needs Kinematics::NonlinearSVK";
+    warn_(msg.str());
   }
 }
 
@@ -191,6 +193,7 @@ Eigen::VectorXd ElasticBody::solveStatic(const Eigen::VectorXd& nodal_forces, in
   s.f = F;
   checkState(s);
   state_ = s;
+  checkNonlinearity();
   return dofs_.expand(x);
 }
 

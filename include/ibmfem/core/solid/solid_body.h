@@ -130,6 +130,7 @@ class ElasticBody {
   Eigen::VectorXd newtonStatic(const Eigen::VectorXd& x0, const Eigen::VectorXd& F) const;
   void checkState(const DynamicState& s) const;
   void afterStep();
+  void checkNonlinearity();
 
   Mesh mesh_;
   ElasticBodyParams params_;
