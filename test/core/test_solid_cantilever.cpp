@@ -140,7 +140,9 @@ TEST(SolidCantilever, GravityTipDeflectionEq37) {
                 m.numNodes(), z, 100 * (z / z_eb - 1), 100 * (z / z_timo - 1));
     EXPECT_LT(std::abs(z / z_timo - 1.0), prev_err);
     prev_err = std::abs(z / z_timo - 1.0);
-    if (target == 482) EXPECT_LT(std::abs(z / z_eb - 1.0), 0.04);
+    if (target == 482) {
+      EXPECT_LT(std::abs(z / z_eb - 1.0), 0.04);
+    }
   }
   EXPECT_LT(prev_err, 0.03);
 }

@@ -73,6 +73,9 @@ TEST(SolidMesh, NacaDefaultMeshNearThesisCountsWithEmbeddedFixedPoints) {
   // Embedded points are nodes.
   for (const Vec2& p : o.embedded_points) EXPECT_LT((m.nodes[nearestNode(m, p)] - p).norm(), 1e-12);
   EXPECT_NEAR(totalArea(m), 0.0822, 0.0015);  // NACA 0012 area ~ 0.685 t c^2
+  PolygonMeshOptions bad = o;
+  bad.embedded_points = {Vec2(0.5, 0.2)};  // above the 12% section
+  EXPECT_THROW(meshPolygon(outline, bad), std::invalid_argument);
 }
 
 TEST(SolidMesh, TriangleReaderZeroAndOneBased) {

@@ -100,6 +100,20 @@ Mesh meshPolygon(const std::vector<Vec2>& outline, const PolygonMeshOptions& opt
     area2 += p.x() * q.y() - q.x() * p.y();
   }
   if (!(area2 > 0.0)) throw std::invalid_argument("meshPolygon: outline must be counter-clockwise");
+  for (size_t k = 0; k < options.embedded_points.size(); ++k) {
+    // Even-odd ray casting: an embedded point outside the polygon would make Gmsh fail obscurely.
+    const Vec2& p = options.embedded_points[k];
+    bool inside = false;
+    for (int i = 0, j = n - 1; i < n; j = i++) {
+      const Vec2 &a = outline[i], &b = outline[j];
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+        inside = !inside;
+    }
+    if (!inside)
+      throw std::invalid_argument("PolygonMeshOptions.embedded_points[" + std::to_string(k) +
+                                  "]: point lies outside the polygon");
+  }
   Mesh m;
   {
     GmshSession session;
