@@ -93,8 +93,9 @@ int main() {
     }
     std::printf("%s: construction (assembly + constraints) %.1f us\n",
                 kin == Kinematics::Linear ? "linear" : "nonlinear SVK", micros(t0, t1));
-    std::printf("  Wilson-theta step incl. load assembly: median %.2f us over %zu steps (target < 60 us)\n",
-                median(step_us), step_us.size());
+    std::printf("  Wilson-theta step incl. load assembly: median %.2f us over %zu steps%s\n",
+                median(step_us), step_us.size(),
+                kin == Kinematics::Linear ? " (target < 60 us)" : " (Newton, tangent refactored per iteration)");
     if (!fact_us.empty())
       std::printf("  step with refactorisation (setYoungsModulus): median %.2f us -> factorisation ~%.2f us\n",
                   median(fact_us), median(fact_us) - median(step_us));

@@ -127,7 +127,7 @@ void ElasticBody::stepNonlinear(DynamicState& s, double dt, const Eigen::VectorX
   const RayleighDamping& d = integrator_->damping();
   const Eigen::VectorXd F = s.f + c.load_factor * (f_next - s.f);
   Eigen::VectorXd x = s.z + c.tau * s.zdot;  // predictor: constant velocity
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  auto& solver = tangent_solver_;
   bool converged = false;
   for (int it = 0; it < params_.newton.max_iterations && !converged; ++it) {
     const Eigen::VectorXd u = dofs_.expand(x);
@@ -139,7 +139,9 @@ void ElasticBody::stepNonlinear(DynamicState& s, double dt, const Eigen::VectorX
     const double ref = F.norm() + fint.norm() + inertia.norm() + 1e-300;
     Eigen::SparseMatrix<double> KT = dofs_.restrict(svkTangent(mesh_, mat, u));
     KT += (c.a1 * d.f_k * kscale) * K_ + (c.a0 + c.a1 * d.f_m) * M_;
-    solver.compute(KT);
+    // The tangent's pattern is the element connectivity, fixed: order it once, refactor numerically.
+    if (!tangent_pattern_done_) solver.analyzePattern(KT), tangent_pattern_done_ = true;
+    solver.factorize(KT);
     ++nonlinear_factorizations_;
     if (solver.info() != Eigen::Success) throw std::runtime_error("ElasticBody: singular tangent in Newton step");
     const Eigen::VectorXd dx = solver.solve(-R);

@@ -144,6 +144,8 @@ class ElasticBody {
   std::function<void(const std::string&)> warn_;
   bool needs_nonlinear_ = false;
   mutable int nonlinear_factorizations_ = 0;
+  mutable Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> tangent_solver_;  // dynamic Newton
+  mutable bool tangent_pattern_done_ = false;
 };
 
 }  // namespace solid
