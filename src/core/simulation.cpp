@@ -117,6 +117,11 @@ double Simulation::chooseDt() const {
 // average, correct, retrieve traction, advance solid) join here as bodies are added.
 void Simulation::step() {
   const double dt = chooseDt();
+  if (inflow_ramp_.active) {  // live inflow change, ramped as 0.5 (1 - cos(pi s))
+    const double s = inflow_ramp_.duration > 0 ? std::min(1.0, (time() + dt - inflow_ramp_.t0) / inflow_ramp_.duration) : 1.0;
+    fluid_.setInflowSpeed(inflow_ramp_.from + (inflow_ramp_.to - inflow_ramp_.from) * 0.5 * (1 - std::cos(M_PI * s)));
+    if (s >= 1.0) inflow_ramp_.active = false;
+  }
   if (ib_) {
     moveBodies(time() + dt);  // prescribed motion: the surface at t^{n+1}
     digitize();               // alpha, v_p (eq. 2.14-2.16)
@@ -195,6 +200,49 @@ TimeSeriesRow Simulation::currentRow() const {
       r.values.push_back(v);
   }
   return r;
+}
+
+}  // namespace ibmfem
+
+namespace ibmfem {
+
+double Simulation::inflowSpeed() const {
+  for (const SideBc& b : fluid_.params().bc.side)
+    if (b.type == BcType::Inflow) return b.speed;
+  return 0.0;
+}
+
+void Simulation::setInflowSpeed(double speed, double ramp_time) {
+  if (!(speed >= 0.0) || !std::isfinite(speed)) throw std::invalid_argument("inflow speed " + fmt(speed) + " refused: must be >= 0");
+  if (!(ramp_time >= 0.0)) throw std::invalid_argument("ramp time " + fmt(ramp_time) + " refused: must be >= 0");
+  bool any = false;
+  for (const SideBc& b : fluid_.params().bc.side) any = any || b.type == BcType::Inflow;
+  if (!any) throw std::invalid_argument("inflow speed refused: the scene has no inflow side");
+  if (!scene_.time.adaptive()) {
+    const double cfl = speed * scene_.time.dt / std::min(scene_.grid.dx, scene_.grid.dy);
+    if (cfl > scene_.time.cfl_limit)
+      throw std::invalid_argument("inflow speed " + fmt(speed) + " m/s refused: its CFL " + fmt(cfl) +
+                                  " at dt = " + fmt(scene_.time.dt) + " s exceeds time.cfl_limit = " + fmt(scene_.time.cfl_limit));
+  }
+  inflow_ramp_ = {inflowSpeed(), speed, time(), ramp_time, true};
+}
+
+SolidView Simulation::solidView(std::size_t b) const {
+  SolidView v;
+  (void)bodies_.at(b);
+  return v;
+}
+
+void Simulation::setYoungsModulus(std::size_t b, double E) {
+  (void)bodies_.at(b);
+  (void)E;
+  throw std::invalid_argument("Young's modulus refused: body '" + bodies_[b].name() + "' is rigid");
+}
+
+void Simulation::setDampingRatio(std::size_t b, double zeta) {
+  (void)bodies_.at(b);
+  (void)zeta;
+  throw std::invalid_argument("damping ratio refused: body '" + bodies_[b].name() + "' is rigid");
 }
 
 }  // namespace ibmfem

@@ -2,6 +2,7 @@
 // A run of a scene: owns the solvers, advances them one step at a time in the order of the thesis's
 // Fig. 2.2, checks each step's health, and produces one time-series row per output step.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -31,6 +32,18 @@ class SimulationDiverged : public std::runtime_error {
   std::string cause_;
 };
 
+/// A body's solid as the ROS layer and pictures see it: the triangle mesh in its current shape.
+/// For a rigid body `triangles` is empty (its outline is Body::surface()).
+struct SolidView {
+  bool elastic = false;
+  std::vector<Vec2> rest_positions;  ///< node positions of the undeformed mesh [m]
+  std::vector<Vec2> positions;       ///< current node positions [m]
+  std::vector<Vec2> velocities;      ///< [m/s]
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<double> von_mises;     ///< per triangle [Pa]
+  std::vector<Vec2> tracked_displacements;  ///< displacement of each tracked point [m]; [0] is the trailing edge
+};
+
 /// One row of the time series; columns() names them with units.
 struct TimeSeriesRow {
   std::vector<double> values;
@@ -56,6 +69,20 @@ class Simulation {
   const std::vector<SurfaceLoads>& loads() const { return loads_; }
   const std::vector<BodyForces>& forces() const { return forces_; }
   ForceCoefficients coefficientsOf(std::size_t body) const;
+  /// The body's solid now (see SolidView).
+  SolidView solidView(std::size_t body) const;
+  /// FSI sub-iterations of the last step (1 for explicit coupling or rigid bodies).
+  int lastCouplingIterations() const { return last_coupling_iterations_; }
+
+  // Live changes (applied from the next step on); each throws std::invalid_argument naming the
+  // value and why it was refused, leaving the running values unchanged.
+  /// Inflow speed of every inflow side [m/s]; ramped smoothly over ramp_time [s] (0 = at once).
+  void setInflowSpeed(double speed, double ramp_time = 0.0);
+  double inflowSpeed() const;
+  /// Young's modulus of an elastic body [Pa] (refactors only that solid).
+  void setYoungsModulus(std::size_t body, double E);
+  /// Rayleigh damping of an elastic body from a damping ratio zeta [-].
+  void setDampingRatio(std::size_t body, double zeta);
   PressureDistribution pressureDistributionOf(std::size_t body) const;
 
   /// Advances one time step. Throws SimulationDiverged when a check fails (the state is then the
@@ -87,6 +114,8 @@ class Simulation {
   long step_ = 0;
   double last_dt_ = 0.0;
   double projected_divergence_ = 0.0;
+  int last_coupling_iterations_ = 1;
+  struct InflowRamp { double from = 0, to = 0, t0 = 0, duration = 0; bool active = false; } inflow_ramp_;
   double next_output_time_ = 0.0;
   FluidDiagnostics diag_;
 };
