@@ -7,6 +7,22 @@
 
 namespace ibmfem {
 
+namespace {
+SurfacePolygon makeRectangle(const BodyParams::Rectangle& r) {
+  SurfacePolygon p;
+  const int nl = std::max(1, static_cast<int>(std::ceil(r.length / r.spacing)));
+  const int nt = std::max(1, static_cast<int>(std::ceil(r.thickness / r.spacing)));
+  for (int i = 0; i < nl; ++i) p.x.emplace_back(r.length * i / nl, 0.0);          // bottom, left to right
+  for (int i = 0; i < nt; ++i) p.x.emplace_back(r.length, r.thickness * i / nt);  // right side, upwards
+  for (int i = 0; i < nl; ++i) p.x.emplace_back(r.length * (1.0 - double(i) / nl), r.thickness);  // top
+  for (int i = 0; i < nt; ++i) p.x.emplace_back(0.0, r.thickness * (1.0 - double(i) / nt));       // left
+  p.v.assign(p.x.size(), Vec2::Zero());
+  rotate(p, r.angle_deg * M_PI / 180.0, Vec2(0, 0));
+  translate(p, r.corner);
+  return p;
+}
+}  // namespace
+
 void BodyParams::validate() const {
   const std::string key = "bodies[" + name + "]";
   switch (shape) {
@@ -14,6 +30,10 @@ void BodyParams::validate() const {
     case Shape::Circle: circle.validate(); break;
     case Shape::Polygon:
       if (polygon_file.empty()) throw std::invalid_argument(key + ".shape.file: required for a polygon");
+      break;
+    case Shape::Rectangle:
+      if (!(rectangle.length > 0) || !(rectangle.thickness > 0) || !(rectangle.spacing > 0))
+        throw std::invalid_argument(key + ".shape: rectangle length, thickness and spacing must be > 0");
       break;
   }
   if (motion == Motion::Heave && !(heave_frequency > 0.0))
@@ -38,6 +58,14 @@ Body::Body(const BodyParams& p) : params_(p) {
       le0_ = p.circle.center - Vec2(p.circle.radius, 0);
       te0_ = p.circle.center + Vec2(p.circle.radius, 0);
       break;
+    case BodyParams::Shape::Rectangle: {
+      initial_ = makeRectangle(p.rectangle);
+      validatePolygon(initial_);
+      const Eigen::Rotation2Dd r(p.rectangle.angle_deg * M_PI / 180.0);
+      le0_ = p.rectangle.corner + r * Vec2(0.0, 0.5 * p.rectangle.thickness);
+      te0_ = p.rectangle.corner + r * Vec2(p.rectangle.length, 0.5 * p.rectangle.thickness);
+      break;
+    }
     case BodyParams::Shape::Polygon: {
       initial_ = readPolygonFile(p.polygon_file);
       le0_ = te0_ = initial_.x[0];
@@ -82,7 +110,24 @@ void Body::moveTo(double t) {
   }
 }
 
+void Body::setSurface(const std::vector<Vec2>& x, const std::vector<Vec2>& v) {
+  driven_ = true;
+  surface_.x = x;
+  surface_.v = v;
+}
+
+Vec2 Body::bodyToWorld(const Vec2& q) const {
+  if (params_.shape == BodyParams::Shape::Naca) {
+    const Vec2 le = le0_, t = (te0_ - le0_).normalized();
+    return le + q.x() * t + q.y() * Vec2(-t.y(), t.x());
+  }
+  if (params_.shape == BodyParams::Shape::Rectangle)
+    return params_.rectangle.corner + Eigen::Rotation2Dd(params_.rectangle.angle_deg * M_PI / 180.0) * q;
+  return q;
+}
+
 SolidVelocityFn Body::velocityField() const {
+  if (driven_) return {};
   if (!moving()) return [](const Vec2&) { return Vec2(0.0, 0.0); };
   const RigidMotion m = now_;
   return [m](const Vec2& x) { return m.velocityAt(x); };

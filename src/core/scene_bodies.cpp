@@ -14,7 +14,7 @@ Vec2 vec2(YamlMap& m, const std::string& key, const Vec2& fallback) {
 }
 
 void parseShape(YamlMap s, BodyParams& b, const std::string& scene_dir) {
-  const std::string type = s.choice("type", {"naca", "circle", "polygon"}, "");
+  const std::string type = s.choice("type", {"naca", "circle", "polygon", "rectangle"}, "");
   if (type == "naca") {
     b.shape = BodyParams::Shape::Naca;
     b.naca.code = s.string("code", "0012");
@@ -30,6 +30,13 @@ void parseShape(YamlMap s, BodyParams& b, const std::string& scene_dir) {
     b.circle.center = vec2(s, "center", Vec2(0, 0));
     b.circle.radius = s.number("radius");
     b.circle.n_points = s.integer("points", 128);
+  } else if (type == "rectangle") {
+    b.shape = BodyParams::Shape::Rectangle;
+    b.rectangle.corner = vec2(s, "corner", Vec2(0, 0));
+    b.rectangle.length = s.number("length");
+    b.rectangle.thickness = s.number("thickness");
+    b.rectangle.angle_deg = s.number("angle", 0.0);
+    b.rectangle.spacing = s.number("spacing", 0.02);
   } else {
     b.shape = BodyParams::Shape::Polygon;
     b.polygon_file = s.string("file");
@@ -37,6 +44,59 @@ void parseShape(YamlMap s, BodyParams& b, const std::string& scene_dir) {
       b.polygon_file = (std::filesystem::path(scene_dir) / b.polygon_file).string();
   }
   s.rejectUnknownKeys();
+}
+
+std::vector<Vec2> points(YamlMap& m, const std::string& key) {
+  std::vector<Vec2> out;
+  if (!m.has(key)) return out;
+  const YAML::Node n = m.raw(key);
+  if (!n.IsSequence()) throw SceneError(m.keyPath(key), "expected a list of [x, y] points");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    double x, y;
+    if (!n[i].IsSequence() || n[i].size() != 2 || !YAML::convert<double>::decode(n[i][0], x) ||
+        !YAML::convert<double>::decode(n[i][1], y))
+      throw SceneError(m.keyPath(key) + "[" + std::to_string(i) + "]", "expected [x, y] numbers");
+    out.emplace_back(x, y);
+  }
+  return out;
+}
+
+SolidParams parseSolid(YamlMap m, const std::string& scene_dir) {
+  SolidParams p;
+  p.rigid = m.boolean("rigid", false);
+  if (p.rigid) { m.rejectUnknownKeys(); return p; }
+  p.youngs_modulus = m.number("youngs_modulus");
+  p.poisson_ratio = m.number("poisson_ratio", 0.45);
+  p.density = m.number("density");
+  p.plane_stress = m.choice("plane", {"strain", "stress"}, "strain") == "stress";
+  p.nonlinear = m.choice("model", {"linear", "nonlinear"}, "linear") == "nonlinear";
+  if (m.has("mesh")) {
+    YamlMap me = m.map("mesh");
+    p.mesh_nodes = me.integer("nodes", 0);
+    p.element_size = me.number("element_size", 0.0);
+    auto rel = [&](std::string f) { return (!f.empty() && f[0] != '/') ? (std::filesystem::path(scene_dir) / f).string() : f; };
+    p.triangle_mesh = rel(me.string("triangle", ""));
+    p.gmsh_mesh = rel(me.string("gmsh", ""));
+    me.rejectUnknownKeys();
+  }
+  p.fixed_points = points(m, "fixed_points");
+  p.tracked_points = points(m, "tracked_points");
+  p.clamp_to = m.string("clamp_to", "");
+  if (m.has("damping")) {
+    YamlMap d = m.map("damping");
+    p.damping_ratio = d.number("ratio", 0.0);
+    p.f_m = d.number("f_m", 0.0);
+    p.f_k = d.number("f_k", 0.0);
+    d.rejectUnknownKeys();
+  }
+  if (m.has("integrator")) {
+    YamlMap in = m.map("integrator");
+    p.newmark = in.choice("scheme", {"wilson_theta", "newmark"}, "wilson_theta") == "newmark";
+    p.theta = in.number("theta", 1.4);
+    in.rejectUnknownKeys();
+  }
+  m.rejectUnknownKeys();
+  return p;
 }
 
 void parseMotion(YamlMap m, BodyParams& b) {
@@ -69,7 +129,19 @@ void parseBodySections(YamlMap& root, Scene& s) {
       p.moment_center_given = true;
     }
     p.reference_length = b.number("reference_length", 0.0);
+    SolidParams solid;
+    if (b.has("solid")) solid = parseSolid(b.map("solid"), dir);
     b.rejectUnknownKeys();
+    try {
+      solid.validate("bodies[" + std::to_string(n) + "].solid");
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      const auto colon = msg.find(": ");
+      throw SceneError(msg.substr(0, colon), msg.substr(colon + 2));
+    }
+    if (!solid.rigid && p.motion != BodyParams::Motion::Fixed)
+      throw SceneError("bodies[" + std::to_string(n) + "].motion", "an elastic body moves by its own dynamics; give no prescribed motion");
+    s.solids.push_back(solid);
     try {
       p.validate();
     } catch (const std::invalid_argument& e) {
@@ -79,6 +151,33 @@ void parseBodySections(YamlMap& root, Scene& s) {
       if (other.name == p.name) throw SceneError("bodies[" + std::to_string(n) + "].name", "'" + p.name + "' is used twice");
     s.bodies.push_back(p);
     ++n;
+  }
+  for (std::size_t b = 0; b < s.solids.size(); ++b) {
+    const std::string& c = s.solids[b].clamp_to;
+    if (c.empty()) continue;
+    bool found = false;
+    for (std::size_t o = 0; o < s.bodies.size(); ++o)
+      if (o != b && s.bodies[o].name == c) {
+        found = true;
+        if (!s.solids[o].rigid) throw SceneError("bodies[" + std::to_string(b) + "].solid.clamp_to", "'" + c + "' is not rigid");
+      }
+    if (!found) throw SceneError("bodies[" + std::to_string(b) + "].solid.clamp_to", "no body named '" + c + "'");
+  }
+  if (root.has("coupling")) {
+    YamlMap c = root.map("coupling");
+    s.coupling.scheme = c.choice("scheme", {"explicit", "strong"}, "explicit") == "strong" ? CouplingParams::Scheme::Strong
+                                                                                       : CouplingParams::Scheme::Explicit;
+    s.coupling.tolerance = c.number("tolerance", 1e-6);
+    s.coupling.max_iterations = c.integer("max_iterations", 50);
+    s.coupling.omega0 = c.number("omega0", 0.5);
+    c.rejectUnknownKeys();
+    try {
+      s.coupling.validate();
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      const auto colon = msg.find(": ");
+      throw SceneError(msg.substr(0, colon), msg.substr(colon + 2));
+    }
   }
   if (root.has("ib")) {
     YamlMap ib = root.map("ib");
@@ -99,7 +198,7 @@ void parseBodySections(YamlMap& root, Scene& s) {
   if (root.has("snapshots")) {
     YamlMap sn = root.map("snapshots");
     if (sn.has("times")) {
-      const YAML::Node t = sn.node()["times"];
+      const YAML::Node t = sn.raw("times");
       if (!t.IsSequence()) throw SceneError(sn.keyPath("times"), "expected a list of times");
       s.snapshots.times = sn.numbers("times", t.size());
     }

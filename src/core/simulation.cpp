@@ -16,6 +16,10 @@ std::string fmt(double v) {
 }
 }  // namespace
 
+double bodyReferenceLength(const Body& b, const Scene& s) {
+  return b.referenceLength() > 0 ? b.referenceLength() : s.reference.length;
+}
+
 SimulationDiverged::SimulationDiverged(long step, double time, const std::string& cause)
     : std::runtime_error("step " + std::to_string(step) + " (t = " + fmt(time) + " s): " + cause),
       step_(step), time_(time), cause_(cause) {}
@@ -61,6 +65,24 @@ Simulation::Simulation(const Scene& scene) : scene_(scene), fluid_(scene.grid, s
                        "'" + bodies_.back().name() + "' with its " + std::to_string(scene_.ib.margin_cells) +
                            "-cell correction margin does not fit inside the grid; move it or enlarge the domain");
   }
+  solids_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const SolidParams& sp = scene_.solids.at(b);
+    if (sp.rigid) continue;
+    const Body* clamp = nullptr;
+    for (const Body& o : bodies_)
+      if (!sp.clamp_to.empty() && o.name() == sp.clamp_to) clamp = &o;
+    try {
+      solids_[b] = std::make_unique<ElasticMember>(bodies_[b], sp, bodyReferenceLength(bodies_[b], scene_), clamp);
+    } catch (const std::exception& e) {
+      throw SceneError("bodies[" + std::to_string(b) + "].solid", e.what());
+    }
+    const std::string name = bodies_[b].name();
+    solids_[b]->solid().setWarningCallback([this, name](const std::string& m) { warnings_.push_back("body '" + name + "': " + m); });
+    std::vector<Vec2> x, v;
+    solids_[b]->surface(x, v);
+    bodies_[b].setSurface(x, v);  // the fluid sees the FEM mesh's boundary nodes
+  }
   applyInitialCondition(scene_.initial, fluid_);
   if (!bodies_.empty()) {
     ib_ = std::make_unique<ImmersedBoundary>(scene_.grid, scene_.ib);
@@ -93,9 +115,6 @@ void Simulation::retrieveLoads() {
   }
 }
 
-double bodyReferenceLength(const Body& b, const Scene& s) {
-  return b.referenceLength() > 0 ? b.referenceLength() : s.reference.length;
-}
 
 ForceCoefficients Simulation::coefficientsOf(std::size_t b) const {
   return coefficients(forces_.at(b), scene_.fluid.rho, scene_.reference.velocity, bodyReferenceLength(bodies_[b], scene_));
@@ -111,34 +130,6 @@ double Simulation::chooseDt() const {
   double dt = fluid_.stableDt(scene_.time.cfl);
   if (scene_.time.dt_max > 0) dt = std::min(dt, scene_.time.dt_max);
   return dt;
-}
-
-// One time step, in the order of the thesis's Fig. 2.2. The immersed-boundary phases (digitize,
-// average, correct, retrieve traction, advance solid) join here as bodies are added.
-void Simulation::step() {
-  const double dt = chooseDt();
-  if (inflow_ramp_.active) {  // live inflow change, ramped as 0.5 (1 - cos(pi s))
-    const double s = inflow_ramp_.duration > 0 ? std::min(1.0, (time() + dt - inflow_ramp_.t0) / inflow_ramp_.duration) : 1.0;
-    fluid_.setInflowSpeed(inflow_ramp_.from + (inflow_ramp_.to - inflow_ramp_.from) * 0.5 * (1 - std::cos(M_PI * s)));
-    if (s >= 1.0) inflow_ramp_.active = false;
-  }
-  if (ib_) {
-    moveBodies(time() + dt);  // prescribed motion: the surface at t^{n+1}
-    digitize();               // alpha, v_p (eq. 2.14-2.16)
-  }
-  fluid_.predict(dt);  // u_I (eq. 2.17)
-  fluid_.project(dt);  // p1, u1 (eq. 2.18-2.19)
-  // Without the second-stage correction the averaged field is not divergence-free near the bodies:
-  // the continuity check then looks at the projected field.
-  if (ib_ && !scene_.ib.second_stage_correction) projected_divergence_ = fluid_.maxDivergence();
-  if (ib_) {
-    ib_->average(fluid_);      // u2 (eq. 2.20)
-    ib_->correct(fluid_, dt);  // phi, u3, p2 (eq. 2.21-2.23)
-    retrieveLoads();           // traction on the surface (eq. 2.28, 2.32-2.33)
-  }
-  ++step_;
-  last_dt_ = dt;
-  checkHealth(dt);
 }
 
 void Simulation::checkHealth(double dt) {
@@ -182,22 +173,39 @@ void Simulation::run(double t_end, long max_steps, const std::function<void(cons
 
 std::vector<std::string> Simulation::columns() const {
   std::vector<std::string> c = {"time [s]", "step", "dt [s]", "cfl [-]", "max_div_dt [-]", "kinetic_energy [J/m]",
-                                "max_speed [m/s]", "net_outflow [m^2/s]"};
-  for (const Body& b : bodies_)
+                                "max_speed [m/s]", "net_outflow [m^2/s]", "coupling_iterations"};
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
     for (const char* q : {"cd [-]", "cl [-]", "cm [-]", "cd_pressure [-]", "cd_viscous [-]", "cl_pressure [-]",
                           "cl_viscous [-]", "fx [N/m]", "fy [N/m]"})
-      c.push_back(b.name() + "_" + q);
+      c.push_back(bodies_[b].name() + "_" + q);
+    if (!solids_[b]) continue;
+    // Tracked points: [0] the trailing edge, then the scene's tracked_points in order.
+    const std::size_t n = solids_[b]->trackedDisplacements().size();
+    for (std::size_t t = 0; t < n; ++t) {
+      const std::string p = t == 0 ? "_te" : "_point" + std::to_string(t);
+      c.push_back(bodies_[b].name() + p + "_dx [m]");
+      c.push_back(bodies_[b].name() + p + "_dy [m]");
+    }
+    c.push_back(bodies_[b].name() + "_max_strain [-]");
+  }
   return c;
 }
 
 TimeSeriesRow Simulation::currentRow() const {
   TimeSeriesRow r{{time(), static_cast<double>(step_), last_dt_, diag_.cfl, diag_.max_divergence * last_dt_,
-                   fluid_.kineticEnergy(), diag_.max_speed, fluid_.boundary().netOutflow(fluid_.velocity())}};
+                   fluid_.kineticEnergy(), diag_.max_speed, fluid_.boundary().netOutflow(fluid_.velocity()),
+                   static_cast<double>(last_coupling_iterations_)}};
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const ForceCoefficients c = coefficientsOf(b);
     const Vec2 f = forces_[b].total();
     for (double v : {c.cd, c.cl, c.cm, c.cd_pressure, c.cd_viscous, c.cl_pressure, c.cl_viscous, f.x(), f.y()})
       r.values.push_back(v);
+    if (!solids_[b]) continue;
+    for (const Vec2& d : solids_[b]->trackedDisplacements()) {
+      r.values.push_back(d.x());
+      r.values.push_back(d.y());
+    }
+    r.values.push_back(solids_[b]->solid().maxStrain());
   }
   return r;
 }
@@ -229,20 +237,30 @@ void Simulation::setInflowSpeed(double speed, double ramp_time) {
 
 SolidView Simulation::solidView(std::size_t b) const {
   SolidView v;
-  (void)bodies_.at(b);
+  const ElasticMember* m = solids_.at(b).get();
+  if (!m) return v;
+  const solid::ElasticBody& s = m->solid();
+  v.elastic = true;
+  v.rest_positions = s.mesh().nodes;
+  v.positions = s.positions();
+  v.velocities = s.velocities();
+  v.triangles.reserve(s.mesh().numTriangles());
+  for (const auto& t : s.mesh().triangles) v.triangles.push_back({t[0], t[1], t[2]});
+  v.von_mises = vonMisesStress(*m);
+  v.tracked_displacements = m->trackedDisplacements();
   return v;
 }
 
 void Simulation::setYoungsModulus(std::size_t b, double E) {
-  (void)bodies_.at(b);
-  (void)E;
-  throw std::invalid_argument("Young's modulus refused: body '" + bodies_[b].name() + "' is rigid");
+  if (!solids_.at(b)) throw std::invalid_argument("Young's modulus refused: body '" + bodies_[b].name() + "' is rigid");
+  if (!(E > 0.0) || !std::isfinite(E)) throw std::invalid_argument("Young's modulus " + fmt(E) + " Pa refused: must be > 0");
+  solids_[b]->setYoungsModulus(E);  // refactors only this solid's effective stiffness
 }
 
 void Simulation::setDampingRatio(std::size_t b, double zeta) {
-  (void)bodies_.at(b);
-  (void)zeta;
-  throw std::invalid_argument("damping ratio refused: body '" + bodies_[b].name() + "' is rigid");
+  if (!solids_.at(b)) throw std::invalid_argument("damping ratio refused: body '" + bodies_[b].name() + "' is rigid");
+  if (!(zeta >= 0.0 && zeta < 1.0)) throw std::invalid_argument("damping ratio " + fmt(zeta) + " refused: must lie in [0, 1)");
+  solids_[b]->setDampingRatio(zeta);
 }
 
 }  // namespace ibmfem

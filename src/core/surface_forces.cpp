@@ -63,9 +63,19 @@ SurfaceLoads retrieveLoads(const FluidSolver& fluid, const SurfacePolygon& surfa
     const Vec2& nk = out.normal[k];
     int cell = nearestFluidCell(g, alpha_centre, surface.x[k], nk, 1);
     if (cell < 0) cell = nearestFluidCell(g, alpha_centre, surface.x[k], nk, 2);
-    if (cell < 0)
+    if (cell < 0) {
+      // A node buried in another solid (an elastic body clamped into a rigid one) carries no load.
+      const auto c = g.cellOf(surface.x[k]);
+      const bool inside_grid = c[0] >= 0 && c[1] >= 0 && c[0] < g.nx && c[1] < g.ny;
+      if (inside_grid && alpha_centre(c[0], c[1]) >= 0.5) {
+        out.cell[k] = -1;
+        out.pressure[k] = 0.0;
+        out.pressure_traction[k] = out.viscous_traction[k] = out.traction[k] = Vec2::Zero();
+        continue;
+      }
       throw std::runtime_error("pressure retrieval: no fluid cell found near surface node " + std::to_string(k) +
                                " (is the body outside the grid, or thinner than a cell?)");
+    }
     const int i = g.iOf(cell), j = g.jOf(cell);
     out.cell[k] = cell;
     out.pressure[k] = fluid.pressure()(i, j) - p_ref;

@@ -144,7 +144,14 @@ int main(int argc, char** argv) {
                 sim.stepCount() > 0 ? wall / (sim.stepCount() * static_cast<double>(scene.grid.cells())) * 1e9 : 0.0);
     std::printf("  last step: CFL %.3f, max |div u| dt %.2e, max speed %.4g m/s, kinetic energy %.6g J/m\n", d.cfl,
                 d.max_divergence * sim.lastDt(), d.max_speed, sim.fluid().kineticEnergy());
+    for (const std::string& w : sim.warnings()) std::printf("  warning: %s\n", w.c_str());
     for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      if (const ElasticMember* m = sim.elasticMember(b)) {
+        const std::vector<Vec2> d = m->trackedDisplacements();
+        std::printf("  body '%s': elastic, %d nodes, %d elements, mode-1 natural frequency %.4g Hz, trailing-edge displacement (%.3g, %.3g) m\n",
+                    sim.bodies()[b].name().c_str(), m->solid().mesh().numNodes(), m->solid().mesh().numTriangles(),
+                    m->firstNaturalFrequency(), d[0].x(), d[0].y());
+      }
       const ForceCoefficients c = sim.coefficientsOf(b);
       std::printf("  body '%s': Cd %.4f (pressure %.4f, viscous %.4f), Cl %.4f, Cm %.4f\n", sim.bodies()[b].name().c_str(),
                   c.cd, c.cd_pressure, c.cd_viscous, c.cl, c.cm);

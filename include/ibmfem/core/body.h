@@ -12,9 +12,15 @@ namespace ibmfem {
 
 struct BodyParams {
   std::string name = "body";
-  enum class Shape { Naca, Circle, Polygon } shape = Shape::Naca;
+  enum class Shape { Naca, Circle, Polygon, Rectangle } shape = Shape::Naca;
   NacaParams naca;
   CircleParams circle;
+  /// Rectangle (plates, flaps): lower-left corner of the unrotated rectangle, length along x,
+  /// thickness along y, rotated by angle [deg] about the corner; nodes every <= spacing [m].
+  struct Rectangle {
+    Vec2 corner{0, 0};
+    double length = 1.0, thickness = 0.1, angle_deg = 0.0, spacing = 0.02;
+  } rectangle;
   std::string polygon_file;
 
   /// fixed; prescribed: constant velocity and angular velocity about `motion.center`;
@@ -40,8 +46,16 @@ class Body {
   /// Puts the body where its prescribed motion has it at time t, with the node velocities of that motion.
   void moveTo(double t);
   bool moving() const { return params_.motion != BodyParams::Motion::Fixed; }
-  /// Velocity of the rigid motion at a point (for v_p inside the body).
+  /// Velocity of the rigid motion at a point (for v_p inside the body); empty for a body whose
+  /// surface is driven from outside (an elastic body: the digitizer then interpolates the surface).
   SolidVelocityFn velocityField() const;
+
+  /// Drives the surface from outside (the elastic solid): node positions and velocities.
+  void setSurface(const std::vector<Vec2>& x, const std::vector<Vec2>& v);
+  /// The body frame of the scene's body-relative points (fixed and tracked points of a solid):
+  /// NACA: origin at the leading edge, x' along the chord towards the trailing edge [m];
+  /// rectangle: origin at its corner, x' along its length; circle and polygon: the world frame.
+  Vec2 bodyToWorld(const Vec2& p) const;
 
   Vec2 momentCenter() const;
   /// Leading and trailing edge (NACA: the chord's ends; otherwise the extreme points along x).
@@ -58,6 +72,7 @@ class Body {
   Vec2 le0_, te0_;
   double t_ = 0.0;
   RigidMotion now_;  ///< the motion at time t_ (centre at its current place)
+  bool driven_ = false;
 };
 
 }  // namespace ibmfem

@@ -77,6 +77,16 @@ class FluidSolver {
 
   FluidDiagnostics diagnose(double dt) const;
 
+  /// Everything a step changes, so that a strongly coupled step can be redone from the same start.
+  struct State {
+    VelocityField u, h_old;
+    Field p;
+    double time = 0, dt_old = 0;
+    bool have_history = false;
+  };
+  void saveState(State& s) const { s.u = u_; s.h_old = h_old_; s.p = p_; s.time = time_; s.dt_old = dt_old_; s.have_history = have_history_; }
+  void restoreState(const State& s) { u_ = s.u; h_old_ = s.h_old; p_ = s.p; time_ = s.time; dt_old_ = s.dt_old; have_history_ = s.have_history; }
+
   /// Largest stable dt for a CFL target and the viscous limit (AB2).
   double stableDt(double cfl_target) const;
 

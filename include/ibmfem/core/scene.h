@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ibmfem/core/body.h"
+#include "ibmfem/core/coupling.h"
 #include "ibmfem/core/fluid.h"
 #include "ibmfem/core/grid.h"
 #include "ibmfem/core/immersed_boundary.h"
@@ -58,6 +59,8 @@ struct Scene {
   InitialParams initial;
   OutputParams output;
   std::vector<BodyParams> bodies;
+  std::vector<SolidParams> solids;  ///< one per body (rigid unless its `solid` section says otherwise)
+  CouplingParams coupling;
   IbParams ib;
   SnapshotParams snapshots;
   Vec2 pressure_reference{0, 0};  ///< where the free-stream pressure p_ref is read [m]

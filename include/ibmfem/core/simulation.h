@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ibmfem/core/body.h"
+#include "ibmfem/core/coupling.h"
 #include "ibmfem/core/fluid.h"
 #include "ibmfem/core/immersed_boundary.h"
 #include "ibmfem/core/scene.h"
@@ -71,6 +72,10 @@ class Simulation {
   ForceCoefficients coefficientsOf(std::size_t body) const;
   /// The body's solid now (see SolidView).
   SolidView solidView(std::size_t body) const;
+  /// The elastic solid of a body, or null for a rigid one.
+  const ElasticMember* elasticMember(std::size_t body) const { return solids_.at(body).get(); }
+  /// Warnings raised so far (e.g. a linear solid whose strain needs the nonlinear model).
+  const std::vector<std::string>& warnings() const { return warnings_; }
   /// FSI sub-iterations of the last step (1 for explicit coupling or rigid bodies).
   int lastCouplingIterations() const { return last_coupling_iterations_; }
 
@@ -104,6 +109,13 @@ class Simulation {
   void moveBodies(double t);
   void digitize();
   void retrieveLoads();
+  void fluidStep(double dt);      ///< digitize .. retrieve traction (Fig. 2.2, fluid side)
+  void advanceSolids(double dt);  ///< Wilson-theta under the retrieved loads, then the new surfaces
+  void stepStrong(double dt);     ///< fixed-point sub-iterations with Aitken relaxation
+  bool anyElastic() const;
+  Eigen::VectorXd interfaceState() const;      ///< stacked surface positions and velocities
+  void setInterfaceState(const Eigen::VectorXd& s);
+  double positionResidual(const Eigen::VectorXd& r) const;  ///< RMS node position residual [m]
 
   Scene scene_;
   FluidSolver fluid_;
@@ -111,6 +123,9 @@ class Simulation {
   std::unique_ptr<ImmersedBoundary> ib_;
   std::vector<SurfaceLoads> loads_;
   std::vector<BodyForces> forces_;
+  std::vector<std::unique_ptr<ElasticMember>> solids_;  ///< null for rigid bodies
+  std::vector<std::string> warnings_;
+  FluidSolver::State saved_fluid_;
   long step_ = 0;
   double last_dt_ = 0.0;
   double projected_divergence_ = 0.0;
@@ -119,6 +134,11 @@ class Simulation {
   double next_output_time_ = 0.0;
   FluidDiagnostics diag_;
 };
+
+/// Von Mises stress per triangle of a solid's current state [Pa] (plane strain: sigma_zz = nu (sxx + syy)).
+std::vector<double> vonMisesStress(const ElasticMember& m);
+/// The reference length of a body's coefficients.
+double bodyReferenceLength(const Body& b, const Scene& s);
 
 /// Sets the scene's initial velocity field.
 void applyInitialCondition(const InitialParams& ic, FluidSolver& fluid);

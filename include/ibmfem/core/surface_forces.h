@@ -42,8 +42,9 @@ struct RetrievalParams {
 
 /// §2.4.2: for each node, scan the 3x3 cells around the node's cell and take the nearest cell centre
 /// on the fluid side (angle between node->centre and the normal <= 90 deg, eq. 2.33) that is not inside
-/// a solid (alpha_centre < 1/2); widen to 5x5 if none qualifies. Throws std::runtime_error naming the
-/// node if no fluid cell is found.
+/// a solid (alpha_centre < 1/2); widen to 5x5 if none qualifies. A node buried in another solid
+/// (its own cell has alpha >= 1/2 and no fluid cell is near) gets zero traction and cell -1; otherwise
+/// throws std::runtime_error naming the node if no fluid cell is found.
 SurfaceLoads retrieveLoads(const FluidSolver& fluid, const SurfacePolygon& surface, const Field& alpha_centre,
                            const RetrievalParams& params);
 

@@ -47,6 +47,9 @@ class YamlMap {
   /// Elements of a list of maps (empty if the key is absent).
   std::vector<YamlMap> list(const std::string& key);
 
+  /// The raw node of a key (marks it as known), for shapes the typed getters do not cover.
+  YAML::Node raw(const std::string& key) { return get(key); }
+
   /// Throws SceneError for the first key of this map that nobody asked for.
   void rejectUnknownKeys() const;
 
