@@ -161,22 +161,29 @@ double FluidSolver::maxDivergence() const {
 FluidDiagnostics FluidSolver::diagnose(double dt) const {
   FluidDiagnostics d;
   const Grid& g = grid_;
-  double cfl = 0.0, umax = 0.0;
+  const StencilView v(g, u_);
+  double cfl_rate = 0.0, speed2 = 0.0, div = 0.0;
   bool finite = true;
-#pragma omp parallel for num_threads(params_.threads) reduction(max : cfl, umax) reduction(&& : finite) schedule(static)
-  for (int j = 0; j < g.ny; ++j)
+  // One pass: cell-centred speeds (from the two faces of each component), divergence, finiteness.
+#pragma omp parallel for num_threads(params_.threads) reduction(max : cfl_rate, speed2, div) reduction(&& : finite) schedule(static)
+  for (int j = 0; j < g.ny; ++j) {
+    bool row_finite = true;
     for (int i = 0; i < g.nx; ++i) {
-      // Cell-centred speed from the two faces of each component.
-      const double uc = 0.5 * (u_[0](i, j) + u_[0](i + 1, j)), vc = 0.5 * (u_[1](i, j) + u_[1](i, j + 1));
-      finite = finite && std::isfinite(uc) && std::isfinite(vc) && std::isfinite(p_(i, j));
-      cfl = std::max(cfl, (std::abs(uc) / g.dx + std::abs(vc) / g.dy) * dt);
-      umax = std::max(umax, std::hypot(uc, vc));
+      const int k = g.idx(i, j);
+      const double uc = 0.5 * (v.u[0][k] + v.u[0][k + v.s[0]]), vc = 0.5 * (v.u[1][k] + v.u[1][k + v.s[1]]);
+      // x - x is 0 for finite x and NaN otherwise: a branch-free finiteness test.
+      row_finite = row_finite && (uc - uc) == 0.0 && (vc - vc) == 0.0 && (p_[k] - p_[k]) == 0.0;
+      cfl_rate = std::max(cfl_rate, std::abs(uc) * v.inv_h[0] + std::abs(vc) * v.inv_h[1]);
+      speed2 = std::max(speed2, uc * uc + vc * vc);
+      div = std::max(div, std::abs(divergence(v, k)));
     }
+    finite = finite && row_finite;
+  }
   d.finite = finite;
-  d.cfl = cfl;
-  d.max_speed = umax;
+  d.cfl = cfl_rate * dt;
+  d.max_speed = std::sqrt(speed2);
   d.viscous_number = params_.nu * dt * (1.0 / (g.dx * g.dx) + 1.0 / (g.dy * g.dy));
-  d.max_divergence = maxDivergence();
+  d.max_divergence = div;
   return d;
 }
 

@@ -203,6 +203,7 @@ void parseBodySections(YamlMap& root, Scene& s) {
       s.snapshots.times = sn.numbers("times", t.size());
     }
     s.snapshots.interval = sn.number("interval", 0.0);
+    s.snapshots.start = sn.number("start", 0.0);
     s.snapshots.vorticity_scale = sn.number("vorticity_scale", 10.0);
     if (!(s.snapshots.vorticity_scale > 0)) throw SceneError(sn.keyPath("vorticity_scale"), "must be > 0");
     if (s.snapshots.interval < 0) throw SceneError(sn.keyPath("interval"), "must be >= 0");
@@ -261,6 +262,7 @@ void emitBodySections(YAML::Emitter& e, const Scene& s) {
     << YAML::Value << s.ib.digitizer.band_cells << YAML::EndMap;
   e << YAML::Key << "snapshots" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "times" << YAML::Value
     << YAML::Flow << s.snapshots.times << YAML::Key << "interval" << YAML::Value << s.snapshots.interval << YAML::Key
+    << "start" << YAML::Value << s.snapshots.start << YAML::Key
     << "vorticity_scale" << YAML::Value << s.snapshots.vorticity_scale << YAML::EndMap;
   e << YAML::Key << "pressure_reference" << YAML::Value << YAML::Flow << v2(s.pressure_reference);
 }

@@ -107,6 +107,7 @@ int main(int argc, char** argv) {
                 scene.fluid.threads);
   }
   int rc = 0;
+  std::string diverged_cause;
   const auto start = std::chrono::steady_clock::now();
   try {
     Simulation sim(scene);
@@ -116,7 +117,7 @@ int main(int argc, char** argv) {
     std::vector<double> snap_times = scene.snapshots.times;
     std::sort(snap_times.begin(), snap_times.end());
     std::size_t next_snap = 0;
-    double next_interval = scene.snapshots.interval;
+    double next_interval = scene.snapshots.start + scene.snapshots.interval;
     auto progress_fn = [&] {
       const double t = sim.time(), tol = 0.5 * sim.lastDt();
       bool due = false;
@@ -132,6 +133,7 @@ int main(int argc, char** argv) {
       sim.run(t_end, args.steps, [&](const TimeSeriesRow& r) { csv.write(r.values); }, progress_fn);
       if (!args.quiet) progress.finish(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
     } catch (const SimulationDiverged& e) {
+      diverged_cause = e.what();
       if (tty && !args.quiet) std::printf("\n");
       std::fprintf(stderr, "ibmfem_run: run stopped, diverged at %s\n", e.what());
       rc = 1;
@@ -156,7 +158,24 @@ int main(int argc, char** argv) {
       std::printf("  body '%s': Cd %.4f (pressure %.4f, viscous %.4f), Cl %.4f, Cm %.4f\n", sim.bodies()[b].name().c_str(),
                   c.cd, c.cd_pressure, c.cd_viscous, c.cl, c.cm);
     }
-    std::printf("outputs in %s/: timeseries.csv (%ld rows), scene.yaml, snapshots.csv (%d snapshots; last: %s)\n",
+    {  // machine-readable summary of the run
+      std::ofstream y(dir / "summary.yaml");
+      y << "status: " << (rc ? "diverged" : "finished") << "\nsteps: " << sim.stepCount() << "\nsim_time: " << sim.time()
+        << "\nwall_seconds: " << wall << "\nrealtime_factor: " << (wall > 0 ? sim.time() / wall : 0.0)
+        << "\nns_per_cell_step: " << (sim.stepCount() > 0 ? wall / (sim.stepCount() * double(scene.grid.cells())) * 1e9 : 0.0)
+        << "\nthreads: " << scene.fluid.threads << "\nbodies:\n";
+      for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+        y << "  - name: " << sim.bodies()[b].name() << "\n";
+        if (const ElasticMember* m = sim.elasticMember(b))
+          y << "    elastic: true\n    nodes: " << m->solid().mesh().numNodes() << "\n    elements: "
+            << m->solid().mesh().numTriangles() << "\n    mode1_hz: " << m->firstNaturalFrequency()
+            << "\n    youngs_modulus: " << m->params().youngs_modulus << "\n";
+        else
+          y << "    elastic: false\n";
+      }
+      if (!diverged_cause.empty()) y << "cause: \"" << diverged_cause << "\"\n";
+    }
+    std::printf("outputs in %s/: timeseries.csv (%ld rows), scene.yaml, summary.yaml, snapshots.csv (%d snapshots; last: %s)\n",
                 dir.c_str(), csv.rows(), snapshots.count(), last_png.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "ibmfem_run: %s\n", e.what());

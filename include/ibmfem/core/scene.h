@@ -45,6 +45,7 @@ struct ReferenceParams {
 struct SnapshotParams {
   std::vector<double> times;     ///< simulated times [s]
   double interval = 0.0;         ///< also every `interval` seconds when > 0 [s]
+  double start = 0.0;            ///< interval snapshots only from this time on [s]
   double vorticity_scale = 10.0; ///< colour scale of the vorticity images: +-this [1/s]
 };
 
