@@ -25,4 +25,5 @@ bodies:
       clamp_to: cylinder
 coupling: {scheme: strong, tolerance: 1.0e-5, max_iterations: 40}
 ib: {margin: 6}
+solver: {threads: 1}
 output: {every: 10}

@@ -95,7 +95,20 @@ void ElasticMember::surface(std::vector<Vec2>& x, std::vector<Vec2>& v) const {
 }
 
 Eigen::VectorXd ElasticMember::nodalLoads(const SurfaceLoads& loads) const {
-  return solid_->surfaceTractionForces(loads.traction);  // eq. 2.26: traction per outer boundary node
+  // eq. 2.26 with a traction linear along each surface edge, integrated over the edge as it is now:
+  // the fluid's traction acts per unit area of the current surface, so the transferred force equals
+  // the fluid's surface integral even when the solid is strained (a follower load).
+  const std::vector<Vec2> x = solid_->positions();
+  const double depth = solid_->params().material.thickness;
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(solid_->mesh().numDofs());
+  for (int m = 0; m < surface_nodes_; ++m) {
+    const int a = boundary_[m], b = boundary_[(m + 1) % surface_nodes_];
+    const double len = (x[b] - x[a]).norm();
+    const Vec2 &ta = loads.traction[m], &tb = loads.traction[(m + 1) % surface_nodes_];
+    f.segment<2>(2 * a) += depth * len / 6.0 * (2.0 * ta + tb);
+    f.segment<2>(2 * b) += depth * len / 6.0 * (ta + 2.0 * tb);
+  }
+  return f;
 }
 
 std::vector<Vec2> ElasticMember::trackedDisplacements() const {

@@ -102,7 +102,8 @@ struct FftPoissonSolver::Impl {
     initFftwThreads();
     std::lock_guard<std::mutex> lock(plannerMutex());
     fftw_plan_with_nthreads(threads);
-    const unsigned flags = FFTW_MEASURE;
+    // Measuring pays for the long runs on big grids; small grids (tests, small domains) plan by estimate.
+    const unsigned flags = static_cast<long>(n_t) * n_s >= 50000 ? FFTW_MEASURE : FFTW_ESTIMATE;
     int n[1] = {n_t};
     // Rows of length n_t are contiguous: howmany = n_s, stride 1, distance n_t.
     fwd_t = fftw_plan_many_r2r(1, n, n_s, buf.data(), nullptr, 1, n_t, buf.data(), nullptr, 1, n_t, &tt.forward, flags);

@@ -62,7 +62,8 @@ class ElasticMember {
 
   /// Positions and velocities of the surface nodes now (polygon order).
   void surface(std::vector<Vec2>& x, std::vector<Vec2>& v) const;
-  /// Consistent nodal loads (eq. 2.26) of the tractions at the surface nodes (eq. 2.28).
+  /// Consistent nodal loads (eq. 2.26) of the tractions at the surface nodes (eq. 2.28), over the
+  /// current surface (follower load).
   Eigen::VectorXd nodalLoads(const SurfaceLoads& loads) const;
   /// Displacement of each tracked point now; [0] is the trailing edge.
   std::vector<Vec2> trackedDisplacements() const;

@@ -1,0 +1,217 @@
+// Two-way coupling (thesis §2.4, ch. 4): transfers, rigid vs stiff elastic, and stability exactly
+// where loosely coupled schemes fail (light structures: the added-mass instability).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "ibmfem/core/scene.h"
+#include "ibmfem/core/simulation.h"
+#include "ibmfem/core/yaml_reader.h"
+
+using namespace ibmfem;
+
+namespace {
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto p = s.find(from);
+  EXPECT_NE(p, std::string::npos) << from;
+  if (p != std::string::npos) s.replace(p, from.size(), to);
+  return s;
+}
+
+// The shipped compound scene (rigid cylinder + elastic flap clamped to it, channel), made light.
+Scene lightFlap(const char* scheme, double rho_s) {
+  std::string y = readFile(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml");
+  y = replaced(y, "density: 10.0", "density: " + std::to_string(rho_s));
+  y = replaced(y, "youngs_modulus: 2.0e4", "youngs_modulus: 2.0e3");
+  y = replaced(y, "scheme: strong", std::string("scheme: ") + scheme);
+  y = replaced(y, "tolerance: 1.0e-5", "tolerance: 1.0e-6");
+  return parseScene(y, "flap");
+}
+
+// A coarse version of the thesis's airfoil scene (200 x 150 over the same domain, dt doubled).
+Scene coarseAirfoil(const std::string& solid) {
+  std::string y = readFile(std::string(IBMFEM_SCENES) + "/thesis/airfoil_m5_rigid.yaml");
+  y = replaced(y, "cells: [400, 300]", "cells: [200, 150]");
+  y = replaced(y, "dt: 0.003", "dt: 0.006");
+  y = replaced(y, "points: 128", "points: 96");
+  y = replaced(y, "    solid: {rigid: true}", solid);
+  return parseScene(y, "coarse airfoil");
+}
+
+}  // namespace
+
+// Explicit coupling of a structure lighter than the fluid it displaces (rho_s / rho_f = 0.2) is
+// unstable: the run must stop with a named cause. Strong coupling converges on the same scene.
+TEST(Fsi, ExplicitCouplingFailsOnLightBodyWhileStrongCouplingConverges) {
+  {
+    Simulation sim(lightFlap("explicit", 0.2));
+    try {
+      sim.run(1.0, 150, nullptr);
+      ADD_FAILURE() << "explicit coupling of a light flap did not diverge";
+    } catch (const SimulationDiverged& e) {
+      EXPECT_LT(e.step(), 150);
+      EXPECT_FALSE(e.cause().empty());
+      std::printf("explicit, rho_s/rho_f = 0.2: stopped at step %ld: %s\n", e.step(), e.cause().c_str());
+    }
+  }
+  {
+    Simulation sim(lightFlap("strong", 0.2));
+    int max_iter = 0;
+    double max_tip = 0.0;
+    sim.run(1.0, 150, nullptr, [&] {
+      max_iter = std::max(max_iter, sim.lastCouplingIterations());
+      max_tip = std::max(max_tip, sim.solidView(1).tracked_displacements[0].norm());
+    });
+    EXPECT_EQ(sim.stepCount(), 150);
+    EXPECT_GT(max_iter, 1);   // it did have to iterate
+    EXPECT_LE(max_iter, 40);  // and converged within the limit
+    EXPECT_LT(max_tip, 0.01);  // the flap stays put (displacement < 1% of its length... of 0.8 m)
+    std::printf("strong, rho_s/rho_f = 0.2: 150 steps, at most %d sub-iterations, max tip displacement %.3g m\n",
+                max_iter, max_tip);
+  }
+  {  // ten times heavier: the explicit scheme is stable again
+    Simulation sim(lightFlap("explicit", 2.0));
+    EXPECT_NO_THROW(sim.run(1.0, 150, nullptr));
+  }
+}
+
+// Each scene models no more than it needs: a rigid body runs no FEM.
+TEST(Fsi, RigidBodyRunsNoFemAndElasticBodyDoes) {
+  Simulation rigid(coarseAirfoil("    solid: {rigid: true}"));
+  EXPECT_EQ(rigid.elasticMember(0), nullptr);
+  EXPECT_FALSE(rigid.solidView(0).elastic);
+  Simulation elastic(coarseAirfoil("    solid: {youngs_modulus: 5.5e6, density: 1000.0, mesh: {nodes: 293},\n"
+                                   "            fixed_points: [[0.3, 0.0], [0.4, 0.0]]}"));
+  ASSERT_NE(elastic.elasticMember(0), nullptr);
+  const SolidView v = elastic.solidView(0);
+  EXPECT_TRUE(v.elastic);
+  EXPECT_GT(v.triangles.size(), 300u);
+  EXPECT_GT(elastic.elasticMember(0)->firstNaturalFrequency(), 0.0);
+  // The fluid sees the FEM boundary nodes: the surface polygon is the mesh's outer loop.
+  EXPECT_EQ(static_cast<std::size_t>(elastic.bodies()[0].surface().size()),
+            elastic.elasticMember(0)->solid().boundaryNodes().size());
+}
+
+// A very stiff elastic airfoil (E = 5.5e6 Pa) behaves like the rigid one.
+TEST(Fsi, StiffElasticAirfoilMatchesRigid) {
+  Simulation rigid(coarseAirfoil("    solid: {rigid: true}"));
+  Simulation stiff(coarseAirfoil("    solid: {youngs_modulus: 5.5e6, density: 1000.0, mesh: {nodes: 293},\n"
+                                 "            fixed_points: [[0.3, 0.0], [0.4, 0.0]]}"));
+  rigid.run(1.5, -1, nullptr);
+  stiff.run(1.5, -1, nullptr);
+  const ForceCoefficients a = rigid.coefficientsOf(0), b = stiff.coefficientsOf(0);
+  std::printf("t = 1.5 s: rigid Cl %.5f Cd %.5f, E = 5.5e6 Cl %.5f Cd %.5f, TE displacement %.3g m\n", a.cl, a.cd, b.cl,
+              b.cd, stiff.solidView(0).tracked_displacements[0].norm());
+  EXPECT_LT(a.cl, 0.0);  // -5 deg: down-force
+  EXPECT_NEAR(b.cl, a.cl, 0.02 * std::abs(a.cl) + 2e-3);
+  EXPECT_NEAR(b.cd, a.cd, 0.02 * a.cd + 2e-3);
+  EXPECT_LT(stiff.solidView(0).tracked_displacements[0].norm(), 1e-4);
+}
+
+// Fluid -> solid transfer: the consistent nodal loads carry exactly the force and moment of the
+// piecewise-linear traction over the surface (eq. 2.26).
+TEST(Fsi, NodalLoadsCarryTheSurfaceForceAndMoment) {
+  Simulation sim(coarseAirfoil("    solid: {youngs_modulus: 2.0e2, density: 1000.0, mesh: {nodes: 293},\n"
+                               "            fixed_points: [[0.3, 0.0], [0.4, 0.0]]}"));
+  sim.run(1.0, -1, nullptr);
+  const ElasticMember& m = *sim.elasticMember(0);
+  const SurfaceLoads& loads = sim.loads()[0];
+  const Eigen::VectorXd f = m.nodalLoads(loads);
+  const std::vector<Vec2> x = m.solid().positions();
+  Vec2 fsum(0, 0);
+  double msum = 0;
+  for (int n = 0; n < m.solid().mesh().numNodes(); ++n) {
+    fsum += Vec2(f[2 * n], f[2 * n + 1]);
+    msum += x[n].x() * f[2 * n + 1] - x[n].y() * f[2 * n];
+  }
+  const SurfacePolygon& s = sim.bodies()[0].surface();
+  Vec2 ref(0, 0);
+  double mref = 0;
+  for (int k = 0; k < s.size(); ++k) {
+    const int j = s.next(k);
+    const double len = (s.x[j] - s.x[k]).norm();
+    ref += 0.5 * len * (loads.traction[k] + loads.traction[j]);
+    // Moment of a linearly varying load over the edge, exactly.
+    const Vec2 &a = s.x[k], &b = s.x[j], &ta = loads.traction[k], &tb = loads.traction[j];
+    auto cross = [](const Vec2& p, const Vec2& q) { return p.x() * q.y() - p.y() * q.x(); };
+    mref += len / 6.0 * (2 * cross(a, ta) + cross(a, tb) + cross(b, ta) + 2 * cross(b, tb));
+  }
+  EXPECT_NEAR(fsum.x(), ref.x(), 1e-10 + 1e-9 * ref.norm());
+  EXPECT_NEAR(fsum.y(), ref.y(), 1e-10 + 1e-9 * ref.norm());
+  EXPECT_NEAR(msum, mref, 1e-10 + 1e-9 * std::abs(mref));
+  EXPECT_GT(ref.norm(), 1e-3);  // there is a load to carry
+}
+
+// A very soft airfoil (E = 1e2 Pa) with the nonlinear model either runs (every value finite, strains
+// bounded) or stops with a named cause; never garbage.
+TEST(Fsi, SoftAirfoilRunsOrStopsWithNamedCause) {
+  Simulation sim(coarseAirfoil("    solid: {youngs_modulus: 1.0e2, density: 1000.0, model: nonlinear, mesh: {nodes: 293},\n"
+                               "            fixed_points: [[0.3, 0.0], [0.4, 0.0]]}"));
+  std::vector<std::vector<double>> rows;
+  try {
+    sim.run(3.0, -1, [&](const TimeSeriesRow& r) { rows.push_back(r.values); });
+    EXPECT_LT(sim.elasticMember(0)->solid().maxStrain(), 0.5);
+    std::printf("E = 1e2 nonlinear: ran to t = %.2f s, max strain %.3g, TE displacement %.3g m\n", sim.time(),
+                sim.elasticMember(0)->solid().maxStrain(), sim.solidView(0).tracked_displacements[0].norm());
+  } catch (const SimulationDiverged& e) {
+    EXPECT_FALSE(e.cause().empty());
+    std::printf("E = 1e2 nonlinear stopped: %s\n", e.what());
+  }
+  ASSERT_FALSE(rows.empty());
+  for (const auto& r : rows)
+    for (double v : r) EXPECT_TRUE(std::isfinite(v));
+}
+
+// The runner: a diverging coupled run exits 1, keeps a valid time series and says why in summary.yaml.
+TEST(Fsi, DivergingRunLeavesValidOutputs) {
+  const std::string dir = testing::TempDir() + "/fsi_diverge";
+  std::string y = readFile(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml");
+  y = replaced(replaced(replaced(y, "density: 10.0", "density: 0.2"), "youngs_modulus: 2.0e4", "youngs_modulus: 2.0e3"),
+               "scheme: strong", "scheme: explicit");
+  const std::string path = testing::TempDir() + "/light_flap.yaml";
+  std::ofstream(path) << y;
+  const std::string cmd = std::string(IBMFEM_RUN_EXE) + " " + path + " --out " + dir + " --end 1 --quiet > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  std::ifstream csv(dir + "/timeseries.csv");
+  std::string header, line;
+  ASSERT_TRUE(std::getline(csv, header));
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    EXPECT_EQ(line.find("inf"), std::string::npos) << line;
+  }
+  EXPECT_GT(rows, 0);
+  const std::string summary = readFile(dir + "/summary.yaml");
+  EXPECT_NE(summary.find("status: diverged"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("cause:"), std::string::npos) << summary;
+}
+
+TEST(Fsi, BadSolidAndCouplingKeysAreRejected) {
+  const std::string base = readFile(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml");
+  auto expectError = [&](const std::string& from, const std::string& to, const std::string& key) {
+    try {
+      parseScene(replaced(base, from, to));
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const SceneError& e) {
+      EXPECT_EQ(e.key(), key) << e.what();
+    }
+  };
+  expectError("youngs_modulus: 2.0e4", "youngs_modulus: -5", "bodies[1].solid.youngs_modulus");
+  expectError("clamp_to: cylinder", "clamp_to: wall", "bodies[1].solid.clamp_to");
+  expectError("poisson_ratio: 0.4", "poisson_ratio: 0.5", "bodies[1].solid.poisson_ratio");
+  expectError("max_iterations: 40", "max_iterations: 0", "coupling.max_iterations");
+  expectError("scheme: strong", "scheme: loose", "coupling.scheme");
+}
