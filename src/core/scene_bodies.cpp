@@ -235,6 +235,11 @@ void emitBodySections(YAML::Emitter& e, const Scene& s) {
         e << YAML::Key << "type" << YAML::Value << "circle" << YAML::Key << "center" << YAML::Value << YAML::Flow
           << v2(b.circle.center) << YAML::Key << "radius" << YAML::Value << b.circle.radius << YAML::Key << "points"
           << YAML::Value << b.circle.n_points;
+      } else if (b.shape == BodyParams::Shape::Rectangle) {
+        e << YAML::Key << "type" << YAML::Value << "rectangle" << YAML::Key << "corner" << YAML::Value << YAML::Flow
+          << v2(b.rectangle.corner) << YAML::Key << "length" << YAML::Value << b.rectangle.length << YAML::Key
+          << "thickness" << YAML::Value << b.rectangle.thickness << YAML::Key << "angle" << YAML::Value
+          << b.rectangle.angle_deg << YAML::Key << "spacing" << YAML::Value << b.rectangle.spacing;
       } else {
         e << YAML::Key << "type" << YAML::Value << "polygon" << YAML::Key << "file" << YAML::Value << b.polygon_file;
       }
@@ -251,10 +256,46 @@ void emitBodySections(YAML::Emitter& e, const Scene& s) {
       e << YAML::EndMap;
       if (b.moment_center_given) e << YAML::Key << "moment_center" << YAML::Value << YAML::Flow << v2(b.moment_center);
       if (b.reference_length > 0) e << YAML::Key << "reference_length" << YAML::Value << b.reference_length;
+      const SolidParams& sp = s.solids[&b - &s.bodies[0]];
+      e << YAML::Key << "solid" << YAML::Value << YAML::BeginMap;
+      if (sp.rigid) {
+        e << YAML::Key << "rigid" << YAML::Value << true;
+      } else {
+        auto pts = [&](const char* key, const std::vector<Vec2>& p) {
+          e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+          for (const Vec2& q : p) e << YAML::Flow << v2(q);
+          e << YAML::EndSeq;
+        };
+        e << YAML::Key << "youngs_modulus" << YAML::Value << sp.youngs_modulus << YAML::Key << "poisson_ratio"
+          << YAML::Value << sp.poisson_ratio << YAML::Key << "density" << YAML::Value << sp.density << YAML::Key
+          << "plane" << YAML::Value << (sp.plane_stress ? "stress" : "strain") << YAML::Key << "model" << YAML::Value
+          << (sp.nonlinear ? "nonlinear" : "linear");
+        e << YAML::Key << "mesh" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        if (sp.mesh_nodes > 0) e << YAML::Key << "nodes" << YAML::Value << sp.mesh_nodes;
+        if (sp.element_size > 0) e << YAML::Key << "element_size" << YAML::Value << sp.element_size;
+        if (!sp.triangle_mesh.empty()) e << YAML::Key << "triangle" << YAML::Value << sp.triangle_mesh;
+        if (!sp.gmsh_mesh.empty()) e << YAML::Key << "gmsh" << YAML::Value << sp.gmsh_mesh;
+        e << YAML::EndMap;
+        pts("fixed_points", sp.fixed_points);
+        pts("tracked_points", sp.tracked_points);
+        if (!sp.clamp_to.empty()) e << YAML::Key << "clamp_to" << YAML::Value << sp.clamp_to;
+        e << YAML::Key << "damping" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        if (sp.damping_ratio > 0) e << YAML::Key << "ratio" << YAML::Value << sp.damping_ratio;
+        else e << YAML::Key << "f_m" << YAML::Value << sp.f_m << YAML::Key << "f_k" << YAML::Value << sp.f_k;
+        e << YAML::EndMap;
+        e << YAML::Key << "integrator" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "scheme"
+          << YAML::Value << (sp.newmark ? "newmark" : "wilson_theta") << YAML::Key << "theta" << YAML::Value
+          << sp.theta << YAML::EndMap;
+      }
+      e << YAML::EndMap;
       e << YAML::EndMap;
     }
     e << YAML::EndSeq;
   }
+  e << YAML::Key << "coupling" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "scheme" << YAML::Value
+    << (s.coupling.scheme == CouplingParams::Scheme::Strong ? "strong" : "explicit") << YAML::Key << "tolerance"
+    << YAML::Value << s.coupling.tolerance << YAML::Key << "max_iterations" << YAML::Value << s.coupling.max_iterations
+    << YAML::Key << "omega0" << YAML::Value << s.coupling.omega0 << YAML::EndMap;
   e << YAML::Key << "ib" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "correction" << YAML::Value
     << s.ib.second_stage_correction << YAML::Key << "domain" << YAML::Value
     << (s.ib.domain == IbParams::Domain::Small ? "small" : "global") << YAML::Key << "margin" << YAML::Value << s.ib.margin_cells << YAML::Key

@@ -215,3 +215,15 @@ TEST(Fsi, BadSolidAndCouplingKeysAreRejected) {
   expectError("max_iterations: 40", "max_iterations: 0", "coupling.max_iterations");
   expectError("scheme: strong", "scheme: loose", "coupling.scheme");
 }
+
+// The echoed scene of an FSI run is itself a valid scene that parses to the same echo.
+TEST(Fsi, EchoedSceneRoundTrips) {
+  const Scene s = loadScene(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml");
+  const Scene again = parseScene(s.toYaml(), "echo");
+  EXPECT_EQ(again.toYaml(), s.toYaml());
+  ASSERT_EQ(again.solids.size(), 2u);
+  EXPECT_TRUE(again.solids[0].rigid);
+  EXPECT_FALSE(again.solids[1].rigid);
+  EXPECT_EQ(again.solids[1].clamp_to, "cylinder");
+  EXPECT_EQ(again.coupling.scheme, CouplingParams::Scheme::Strong);
+}
