@@ -1,0 +1,30 @@
+# Thesis ch. 4: NACA 0012 at -5 deg, E = 2e2 Pa, Re = 500 (U0 = 1, chord 1, nu = 0.002).  Nonlinear (SVK) solid variant.
+# Domain 10 L x 7.5 L, leading edge 2.5 L from the inlet, periodic top/bottom, uniform inflow,
+# convective outflow, 400 x 300 cells, dt = 0.003 (Tables 4.1-4.2). Fixed nodes on the centre line at
+# x'/L = 0.3 and 0.4; nu_s = 0.45. The thesis gives no densities: rho_f = 1, rho_s = 1000 (its beam
+# validation used 1e3). Table 4.2 says 5.0e6 and the figures 5.5e6: we run 5.5e6.
+name: airfoil_m5_2e2_nonlinear
+domain: {size: [10.0, 7.5], origin: [-2.5, -3.75]}
+grid: {cells: [400, 300]}
+time: {dt: 0.003, end: 60.0}
+reference: {length: 1.0, velocity: 1.0}
+fluid: {rho: 1.0, re: 500}
+boundary:
+  left: {type: inflow, velocity: 1.0, ramp_time: 1.0}   # smooth start: an impulsive start puts a ~1e3 Pa pulse on a 1e2 Pa solid
+  right: {type: convective_outflow}
+  bottom: {type: periodic}
+  top: {type: periodic}
+bodies:
+  - name: airfoil
+    shape: {type: naca, code: "0012", chord: 1.0, angle_of_attack: -5.0, leading_edge: [0.0, 0.0], points: 128}
+    solid:
+      youngs_modulus: 2e2
+      poisson_ratio: 0.45
+      density: 1000.0
+      model: nonlinear   # large deflection: total-Lagrangian St. Venant-Kirchhoff
+      mesh: {nodes: 293}
+      fixed_points: [[0.3, 0.0], [0.4, 0.0]]
+coupling: {scheme: explicit}
+solver: {threads: 1}
+output: {every: 5}
+snapshots: {start: 55.0, interval: 0.1, vorticity_scale: 10.0}
