@@ -39,12 +39,14 @@ find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsShiftSolver.h REQUIRED)
 # ROS interface definitions
 # ---------------------------------------------------------------------------------------------------
 add_message_files(DIRECTORY msg)
+generate_dynamic_reconfigure_options(cfg/Simulation.cfg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ibmfem_core
-  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs)
+  LIBRARIES ibmfem_core ibmfem_ros
+  CATKIN_DEPENDS message_runtime roscpp rosbag std_msgs geometry_msgs sensor_msgs visualization_msgs
+                 rosgraph_msgs dynamic_reconfigure)
 
 # ---------------------------------------------------------------------------------------------------
 # libibmfem_core: all the physics. No ROS include directory is visible to it, so a ros/ header in
@@ -64,7 +66,19 @@ target_link_libraries(ibmfem_core
 # Tools: the offline runner (no ROS master needed).
 # ---------------------------------------------------------------------------------------------------
 add_executable(ibmfem_run src/tools/ibmfem_run.cpp src/tools/progress.cpp)
-target_link_libraries(ibmfem_run ibmfem_core)
+target_link_libraries(ibmfem_run ibmfem_core ibmfem_ros)  # ibmfem_ros: --bag output (no master needed)
+
+# ---------------------------------------------------------------------------------------------------
+# ROS layer: libibmfem_ros (core -> msgs conversions, publication frames, bag recorder; shared by the
+# node and ibmfem_run --bag) and ibmfem_node (physics thread + output thread, dynamic_reconfigure).
+# ---------------------------------------------------------------------------------------------------
+add_library(ibmfem_ros src/ros/conversions.cpp src/ros/frame.cpp src/ros/recorder.cpp src/ros/run_recorder.cpp)
+target_include_directories(ibmfem_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+target_link_libraries(ibmfem_ros PUBLIC ibmfem_core ${catkin_LIBRARIES})
+add_dependencies(ibmfem_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
+
+add_executable(ibmfem_node src/ros/ibmfem_node.cpp src/ros/node.cpp src/ros/node_config.cpp)
+target_link_libraries(ibmfem_node ibmfem_ros)
 
 # Benchmarks: programs that print figures (not tests).
 file(GLOB IBMFEM_BENCH_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/bench_*.cpp)
@@ -74,12 +88,13 @@ foreach(src ${IBMFEM_BENCH_SOURCES})
   target_link_libraries(${name} ibmfem_core)
 endforeach()
 
-install(TARGETS ibmfem_core ibmfem_run
+install(TARGETS ibmfem_core ibmfem_ros ibmfem_run ibmfem_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/ibmfem/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/analyze_bag.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---------------------------------------------------------------------------------------------------
 # Tests: every test/core/test_*.cpp is one gtest executable linked against the core; they run with

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include "ibmfem/core/csv_writer.h"
@@ -14,6 +15,7 @@
 #include "ibmfem/core/simulation.h"
 #include "ibmfem/core/snapshot.h"
 #include "ibmfem/core/yaml_reader.h"
+#include "ibmfem/ros/run_recorder.h"
 #include "ibmfem/tools/progress.h"
 
 namespace fs = std::filesystem;
@@ -22,17 +24,18 @@ using namespace ibmfem;
 namespace {
 
 const char* kUsage =
-    "usage: ibmfem_run SCENE.yaml [--out DIR] [--end T | --steps N] [--threads N] [--quiet]\n"
+    "usage: ibmfem_run SCENE.yaml [--out DIR] [--end T | --steps N] [--threads N] [--bag FILE] [--quiet]\n"
     "  Runs the scene with no ROS master. Writes DIR/timeseries.csv (one row per output step) and\n"
     "  DIR/scene.yaml (the scene as run, defaults filled in). DIR defaults to the scene's output.directory.\n"
     "  --end T      simulated end time [s] (default: the scene's time.end)\n"
     "  --steps N    stop after N steps instead\n"
     "  --threads N  override solver.threads\n"
+    "  --bag FILE   also write the ROS topics of ibmfem_node (under /ibmfem) into a bag (no master needed)\n"
     "  --quiet      no progress output\n"
     "exit codes: 0 finished, 1 diverged (outputs so far are valid), 2 bad arguments or scene\n";
 
 struct Args {
-  std::string scene, out;
+  std::string scene, out, bag;
   double end = -1;
   long steps = -1;
   int threads = 0;
@@ -64,6 +67,7 @@ Args parseArgs(int argc, char** argv) {
     else if (s == "--end") { a.end = parseNumber(next("--end"), "--end"); if (!(a.end > 0)) usageError("--end must be > 0"); }
     else if (s == "--steps") { a.steps = static_cast<long>(parseNumber(next("--steps"), "--steps")); if (a.steps < 1) usageError("--steps must be >= 1"); }
     else if (s == "--threads") { a.threads = static_cast<int>(parseNumber(next("--threads"), "--threads")); if (a.threads < 1) usageError("--threads must be >= 1"); }
+    else if (s == "--bag") a.bag = next("--bag");
     else if (s == "--quiet") a.quiet = true;
     else if (!s.empty() && s[0] == '-') usageError("unknown option '" + s + "'");
     else if (a.scene.empty()) a.scene = s;
@@ -113,6 +117,9 @@ int main(int argc, char** argv) {
     CsvWriter csv((dir / "timeseries.csv").string(), sim.columns());
     Progress progress(args.steps > 0 ? static_cast<double>(args.steps) : t_end, tty);
     SnapshotWriter snapshots(dir.string(), sim);
+    std::unique_ptr<ibmfem_ros::RunRecorder> bag;
+    if (!args.bag.empty()) bag = std::make_unique<ibmfem_ros::RunRecorder>(args.bag, sim);
+    auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     std::vector<double> snap_times = scene.snapshots.times;
     std::sort(snap_times.begin(), snap_times.end());
     std::size_t next_snap = 0;
@@ -126,8 +133,10 @@ int main(int argc, char** argv) {
         while (next_interval <= t + tol) next_interval += scene.snapshots.interval;
       }
       if (due) snapshots.write(sim, scene.snapshots.vorticity_scale);
+      if (bag) bag->afterStep(sim, wall_s());
       if (!args.quiet) progress.update(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
     };
+    std::string cause;
     try {
       sim.run(t_end, args.steps, [&](const TimeSeriesRow& r) { csv.write(r.values); }, progress_fn);
       if (!args.quiet) progress.finish(args.steps > 0 ? static_cast<double>(sim.stepCount()) : sim.time(), sim.stepCount());
@@ -135,6 +144,11 @@ int main(int argc, char** argv) {
       if (tty && !args.quiet) std::printf("\n");
       std::fprintf(stderr, "ibmfem_run: run stopped, diverged at %s\n", e.what());
       rc = 1;
+      cause = e.what();
+    }
+    if (bag) {
+      bag->finish(sim, rc == 1, cause, wall_s());
+      std::printf("bag: %s (%ld messages)\n", args.bag.c_str(), bag->messages());
     }
     const std::string last_png = snapshots.write(sim, scene.snapshots.vorticity_scale);  // always the final state
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

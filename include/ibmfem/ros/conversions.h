@@ -1,0 +1,61 @@
+#pragma once
+// Core -> ROS message conversions. Pure functions of a Simulation's state after a step; they do no
+// physics and never modify the simulation. Both ibmfem_node and ibmfem_run --bag use them.
+#include <cstdint>
+#include <string>
+
+#include <geometry_msgs/WrenchStamped.h>
+#include <ros/time.h>
+#include <sensor_msgs/Image.h>
+#include <visualization_msgs/Marker.h>
+
+#include "ibmfem/Coefficients.h"
+#include "ibmfem/ParameterChange.h"
+#include "ibmfem/SolidState.h"
+#include "ibmfem/Status.h"
+#include "ibmfem/core/simulation.h"
+
+namespace ibmfem_ros {
+
+struct ConversionOptions {
+  std::string frame_id = "ibmfem_world";
+  enum class MeshColour { Displacement, VonMises } mesh_colour = MeshColour::Displacement;
+  double colour_max = 0.0;         ///< top of the mesh colour scale [m] or [Pa]; 0 = the current maximum
+  double outline_width = 0.01;     ///< LINE_STRIP width [m]
+  double vorticity_scale = 10.0;   ///< symmetric colour scale [1/s]
+  int vorticity_pixels = 1;        ///< image pixels per grid cell
+  bool colour_bar = false;         ///< draw the labelled colour bar into the image
+};
+
+/// Where the run stands, for the status message.
+struct RunInfo {
+  std::uint8_t state = ibmfem::Status::RUNNING;
+  std::string cause;
+  double wall_time = 0.0;  ///< wall seconds since the run started
+};
+
+/// Header stamp of a simulated time. Simulated time 0 maps to 1 ns (rosbag refuses time 0).
+ros::Time stampOf(double sim_time);
+
+/// TRIANGLE_LIST of body b: the deformed FEM mesh with per-vertex colours for an elastic body; for a
+/// rigid body a filled fan from the surface's area centroid in a fixed orange.
+visualization_msgs::Marker meshMarker(const ibmfem::Simulation& sim, std::size_t b, const ConversionOptions& opt);
+/// LINE_STRIP of body b's surface, closed.
+visualization_msgs::Marker outlineMarker(const ibmfem::Simulation& sim, std::size_t b, const ConversionOptions& opt);
+ibmfem::Coefficients coefficientsMsg(const ibmfem::Simulation& sim, std::size_t b, const ConversionOptions& opt);
+/// Force [N/m] and moment [N m/m] per unit span on body b; frame_id = the fixed frame.
+geometry_msgs::WrenchStamped forceMsg(const ibmfem::Simulation& sim, std::size_t b, const ConversionOptions& opt);
+ibmfem::SolidState solidStateMsg(const ibmfem::Simulation& sim, std::size_t b, const ConversionOptions& opt);
+/// rgb8 colour-mapped vorticity with the bodies in grey (ibmfem::vorticityImage).
+sensor_msgs::Image vorticityImageMsg(const ibmfem::Simulation& sim, const ConversionOptions& opt);
+/// 32FC1 vorticity at the cell centres [1/s]: width nx, height ny, row 0 = the top row (largest y).
+sensor_msgs::Image vorticityRawMsg(const ibmfem::Simulation& sim, const ConversionOptions& opt);
+ibmfem::Status statusMsg(const ibmfem::Simulation& sim, const RunInfo& info, const ConversionOptions& opt);
+ibmfem::ParameterChange parameterChangeMsg(double sim_time, const std::string& name, double old_value,
+                                           double new_value, bool accepted, const std::string& reason,
+                                           const ConversionOptions& opt);
+
+/// Inflow speed now, 0 when the scene has no inflow side.
+double inflowSpeedOf(const ibmfem::Simulation& sim);
+
+}  // namespace ibmfem_ros

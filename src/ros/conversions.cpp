@@ -1,0 +1,250 @@
+// Core -> ROS message conversions (see conversions.h).
+#include "ibmfem/ros/conversions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "ibmfem/core/geometry.h"
+#include "ibmfem/core/snapshot.h"
+
+namespace ibmfem_ros {
+
+using ibmfem::Simulation;
+using ibmfem::SolidView;
+using ibmfem::Vec2;
+
+namespace {
+
+std_msgs::Header header(const Simulation& sim, const ConversionOptions& opt) {
+  std_msgs::Header h;
+  h.stamp = stampOf(sim.time());
+  h.frame_id = opt.frame_id;
+  return h;
+}
+
+geometry_msgs::Point point(const Vec2& x) {
+  geometry_msgs::Point p;
+  p.x = x.x();
+  p.y = x.y();
+  p.z = 0.0;
+  return p;
+}
+
+std_msgs::ColorRGBA rgba(float r, float g, float b, float a = 1.0f) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+/// Sequential map of s in [0, 1]: blue -> cyan -> green -> yellow -> red.
+std_msgs::ColorRGBA sequentialColour(double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  const double k = 4.0 * s;
+  const int seg = std::min(3, static_cast<int>(k));
+  const float f = static_cast<float>(k - seg);
+  switch (seg) {
+    case 0: return rgba(0.0f, f, 1.0f);
+    case 1: return rgba(0.0f, 1.0f, 1.0f - f);
+    case 2: return rgba(f, 1.0f, 0.0f);
+    default: return rgba(1.0f, 1.0f - f, 0.0f);
+  }
+}
+
+visualization_msgs::Marker baseMarker(const Simulation& sim, std::size_t b, const ConversionOptions& opt,
+                                      const std::string& ns, int type) {
+  visualization_msgs::Marker m;
+  m.header = header(sim, opt);
+  m.ns = ns + "/" + sim.bodies()[b].name();
+  m.id = static_cast<int>(b);
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.orientation.w = 1.0;
+  m.scale.x = m.scale.y = m.scale.z = 1.0;
+  m.color = rgba(1, 1, 1);
+  return m;
+}
+
+}  // namespace
+
+ros::Time stampOf(double sim_time) {
+  if (!(sim_time > 0.0)) return ros::Time(0, 1);
+  return ros::Time(sim_time);
+}
+
+double inflowSpeedOf(const Simulation& sim) { return sim.inflowSpeed(); }
+
+visualization_msgs::Marker meshMarker(const Simulation& sim, std::size_t b, const ConversionOptions& opt) {
+  visualization_msgs::Marker m = baseMarker(sim, b, opt, "mesh", visualization_msgs::Marker::TRIANGLE_LIST);
+  const SolidView v = sim.solidView(b);
+  if (!v.elastic || v.triangles.empty()) {  // rigid: a filled fan from the area centroid
+    const ibmfem::SurfacePolygon& s = sim.bodies()[b].surface();
+    const Vec2 c = ibmfem::centroid(s);
+    m.color = rgba(1.0f, 0.6f, 0.1f);
+    for (int k = 0; k < s.size(); ++k) {
+      m.points.push_back(point(c));
+      m.points.push_back(point(s.x[k]));
+      m.points.push_back(point(s.x[s.next(k)]));
+    }
+    return m;
+  }
+  // Per-vertex value: displacement magnitude, or the mean von Mises stress of the adjacent triangles.
+  std::vector<double> value(v.positions.size(), 0.0);
+  if (opt.mesh_colour == ConversionOptions::MeshColour::Displacement) {
+    for (std::size_t i = 0; i < value.size(); ++i) value[i] = (v.positions[i] - v.rest_positions[i]).norm();
+  } else {
+    std::vector<int> count(value.size(), 0);
+    for (std::size_t t = 0; t < v.triangles.size() && t < v.von_mises.size(); ++t)
+      for (int i : v.triangles[t]) { value[i] += v.von_mises[t]; ++count[i]; }
+    for (std::size_t i = 0; i < value.size(); ++i) if (count[i]) value[i] /= count[i];
+  }
+  double top = opt.colour_max;
+  if (!(top > 0.0)) top = value.empty() ? 0.0 : *std::max_element(value.begin(), value.end());
+  for (const auto& tri : v.triangles)
+    for (int i : tri) {
+      m.points.push_back(point(v.positions[i]));
+      m.colors.push_back(sequentialColour(top > 0.0 ? value[i] / top : 0.0));
+    }
+  return m;
+}
+
+visualization_msgs::Marker outlineMarker(const Simulation& sim, std::size_t b, const ConversionOptions& opt) {
+  visualization_msgs::Marker m = baseMarker(sim, b, opt, "outline", visualization_msgs::Marker::LINE_STRIP);
+  m.scale.x = opt.outline_width;
+  const ibmfem::SurfacePolygon& s = sim.bodies()[b].surface();
+  for (const Vec2& x : s.x) m.points.push_back(point(x));
+  if (s.closed && !s.x.empty()) m.points.push_back(point(s.x.front()));
+  return m;
+}
+
+ibmfem::Coefficients coefficientsMsg(const Simulation& sim, std::size_t b, const ConversionOptions& opt) {
+  ibmfem::Coefficients c;
+  c.header = header(sim, opt);
+  c.sim_time = sim.time();
+  c.body = sim.bodies()[b].name();
+  const ibmfem::ForceCoefficients f = sim.coefficientsOf(b);
+  c.cl = f.cl;
+  c.cd = f.cd;
+  c.cm = f.cm;
+  c.cl_pressure = f.cl_pressure;
+  c.cl_viscous = f.cl_viscous;
+  c.cd_pressure = f.cd_pressure;
+  c.cd_viscous = f.cd_viscous;
+  c.inflow_speed = inflowSpeedOf(sim);
+  for (const Vec2& d : sim.solidView(b).tracked_displacements) {
+    c.tracked_dx.push_back(d.x());
+    c.tracked_dy.push_back(d.y());
+  }
+  return c;
+}
+
+geometry_msgs::WrenchStamped forceMsg(const Simulation& sim, std::size_t b, const ConversionOptions& opt) {
+  geometry_msgs::WrenchStamped w;
+  w.header = header(sim, opt);
+  if (b < sim.forces().size()) {
+    const ibmfem::BodyForces& f = sim.forces()[b];
+    w.wrench.force.x = f.total().x();
+    w.wrench.force.y = f.total().y();
+    w.wrench.torque.z = f.moment;
+  }
+  return w;
+}
+
+ibmfem::SolidState solidStateMsg(const Simulation& sim, std::size_t b, const ConversionOptions& opt) {
+  ibmfem::SolidState s;
+  s.header = header(sim, opt);
+  s.sim_time = sim.time();
+  s.body = sim.bodies()[b].name();
+  const SolidView v = sim.solidView(b);
+  s.elastic = v.elastic && !v.positions.empty();
+  if (!s.elastic) {
+    const ibmfem::SurfacePolygon& p = sim.bodies()[b].surface();
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+      s.x.push_back(p.x[i].x());
+      s.y.push_back(p.x[i].y());
+      s.vx.push_back(i < p.v.size() ? p.v[i].x() : 0.0);
+      s.vy.push_back(i < p.v.size() ? p.v[i].y() : 0.0);
+    }
+    return s;
+  }
+  for (std::size_t i = 0; i < v.positions.size(); ++i) {
+    s.x.push_back(v.positions[i].x());
+    s.y.push_back(v.positions[i].y());
+    s.dx.push_back(v.positions[i].x() - v.rest_positions[i].x());
+    s.dy.push_back(v.positions[i].y() - v.rest_positions[i].y());
+    s.vx.push_back(i < v.velocities.size() ? v.velocities[i].x() : 0.0);
+    s.vy.push_back(i < v.velocities.size() ? v.velocities[i].y() : 0.0);
+  }
+  for (const auto& t : v.triangles)
+    for (int i : t) s.triangles.push_back(static_cast<std::uint32_t>(i));
+  s.von_mises = v.von_mises;
+  return s;
+}
+
+sensor_msgs::Image vorticityImageMsg(const Simulation& sim, const ConversionOptions& opt) {
+  const ibmfem::RgbImage img = ibmfem::vorticityImage(sim, opt.vorticity_scale, std::max(1, opt.vorticity_pixels), opt.colour_bar);
+  sensor_msgs::Image m;
+  m.header = header(sim, opt);
+  m.width = static_cast<std::uint32_t>(img.width);
+  m.height = static_cast<std::uint32_t>(img.height);
+  m.encoding = "rgb8";
+  m.is_bigendian = 0;
+  m.step = m.width * 3;
+  m.data = img.rgb;
+  return m;
+}
+
+sensor_msgs::Image vorticityRawMsg(const Simulation& sim, const ConversionOptions& opt) {
+  const ibmfem::Grid& g = sim.fluid().grid();
+  const std::vector<double> w = sim.fluid().vorticity();
+  sensor_msgs::Image m;
+  m.header = header(sim, opt);
+  m.width = static_cast<std::uint32_t>(g.nx);
+  m.height = static_cast<std::uint32_t>(g.ny);
+  m.encoding = "32FC1";
+  m.is_bigendian = 0;
+  m.step = m.width * 4;
+  m.data.resize(static_cast<std::size_t>(m.step) * m.height);
+  for (int row = 0; row < g.ny; ++row) {
+    const int j = g.ny - 1 - row;  // image row 0 is the top of the domain
+    for (int i = 0; i < g.nx; ++i) {
+      const float f = static_cast<float>(w[static_cast<std::size_t>(j) * g.nx + i]);
+      std::memcpy(&m.data[static_cast<std::size_t>(row) * m.step + 4 * i], &f, 4);
+    }
+  }
+  return m;
+}
+
+ibmfem::Status statusMsg(const Simulation& sim, const RunInfo& info, const ConversionOptions& opt) {
+  ibmfem::Status s;
+  s.header = header(sim, opt);
+  s.step = static_cast<std::uint64_t>(sim.stepCount());
+  s.sim_time = sim.time();
+  s.wall_time = info.wall_time;
+  s.realtime_factor = info.wall_time > 0 ? sim.time() / info.wall_time : 0.0;
+  s.cfl = sim.diagnostics().cfl;
+  s.max_divergence = sim.diagnostics().max_divergence * sim.lastDt();
+  s.coupling_iterations = static_cast<std::uint32_t>(sim.lastCouplingIterations());
+  s.state = info.state;
+  s.cause = info.cause;
+  return s;
+}
+
+ibmfem::ParameterChange parameterChangeMsg(double sim_time, const std::string& name, double old_value,
+                                           double new_value, bool accepted, const std::string& reason,
+                                           const ConversionOptions& opt) {
+  ibmfem::ParameterChange c;
+  c.header.stamp = stampOf(sim_time);
+  c.header.frame_id = opt.frame_id;
+  c.name = name;
+  c.old_value = old_value;
+  c.new_value = new_value;
+  c.accepted = accepted;
+  c.reason = reason;
+  return c;
+}
+
+}  // namespace ibmfem_ros

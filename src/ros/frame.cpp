@@ -1,0 +1,64 @@
+// Publication ticks: schedule and frame building (see frame.h).
+#include "ibmfem/ros/frame.h"
+
+namespace ibmfem_ros {
+
+bool PublishSchedule::due(double t, long step, double dt) {
+  if (step <= 0) return false;
+  if (rate <= 0.0) return every > 0 && step % every == 0;
+  const double period = 1.0 / rate;
+  if (next < 0.0) next = period;
+  const double tol = 0.5 * dt;
+  if (t < next - tol) return false;
+  while (next <= t + tol) next += period;  // one tick per step at most (rate capped at 1/dt)
+  return true;
+}
+
+TopicNames TopicNames::under(const std::string& ns) {
+  std::string p = ns;
+  if (p.empty() || p.front() != '/') p = "/" + p;
+  if (p.back() != '/') p += "/";
+  TopicNames n;
+  n.mesh = p + "mesh";
+  n.outline = p + "outline";
+  n.coefficients = p + "coefficients";
+  n.force = p + "force";
+  n.vorticity = p + "vorticity";
+  n.vorticity_raw = p + "vorticity_raw";
+  n.solid_state = p + "solid_state";
+  n.status = p + "status";
+  n.parameter_changes = p + "parameter_changes";
+  n.scene = p + "scene";
+  return n;
+}
+
+bool Frame::empty() const {
+  return mesh.empty() && outline.empty() && coefficients.empty() && force.empty() && solid_state.empty() &&
+         vorticity.empty() && vorticity_raw.empty() && status.empty() && parameter_changes.empty() && scene.empty();
+}
+
+Frame buildFrame(const ibmfem::Simulation& sim, const GroupSet& due, bool want_vorticity, const RunInfo& info,
+                 const ConversionOptions& opt) {
+  Frame f;
+  f.time = sim.time();
+  const std::size_t n = sim.bodies().size();
+  if (due[kMeshGroup])
+    for (std::size_t b = 0; b < n; ++b) {
+      f.mesh.push_back(meshMarker(sim, b, opt));
+      f.outline.push_back(outlineMarker(sim, b, opt));
+      f.solid_state.push_back(solidStateMsg(sim, b, opt));
+    }
+  if (due[kCoefficientsGroup])
+    for (std::size_t b = 0; b < n; ++b) {
+      f.coefficients.push_back(coefficientsMsg(sim, b, opt));
+      f.force.push_back(forceMsg(sim, b, opt));
+    }
+  if (due[kVorticityGroup] && want_vorticity) {
+    f.vorticity.push_back(vorticityImageMsg(sim, opt));
+    f.vorticity_raw.push_back(vorticityRawMsg(sim, opt));
+  }
+  if (due[kStatusGroup]) f.status.push_back(statusMsg(sim, info, opt));
+  return f;
+}
+
+}  // namespace ibmfem_ros

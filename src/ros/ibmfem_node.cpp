@@ -1,0 +1,47 @@
+// ibmfem_node main: ROS init without roscpp's SIGINT handler; SIGINT and SIGTERM only set a flag,
+// and the main thread then stops the run and closes the bag before the process exits.
+#include <csignal>
+
+#include <ros/ros.h>
+
+#include "ibmfem/ros/node.h"
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+void onSignal(int sig) { g_signal = sig; }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "ibmfem_node", ros::init_options::NoSigintHandler);
+  struct sigaction sa {};
+  sa.sa_handler = onSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+
+  ros::NodeHandle nh, pnh("~");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  int rc = 0;
+  try {
+    ibmfem_ros::SimulationNode node(nh, pnh);
+    node.start();
+    ros::WallRate poll(50.0);
+    while (!g_signal && ros::ok() && !(node.done() && node.exitOnFinish())) poll.sleep();
+    std::string why = "ROS shutdown";
+    if (g_signal) why = g_signal == SIGINT ? "stopped by SIGINT" : "stopped by SIGTERM";
+    else if (node.done()) why = "";
+    if (!why.empty()) ROS_INFO("ibmfem_node: %s, closing the bag", why.c_str());
+    node.stop(why);
+    rc = node.exitCode();
+  } catch (const std::exception& e) {
+    ROS_FATAL("ibmfem_node: %s", e.what());
+    rc = 2;
+  }
+  spinner.stop();
+  ros::shutdown();
+  return rc;
+}

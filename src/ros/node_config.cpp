@@ -1,0 +1,135 @@
+// ibmfem_node: live parameters. The reconfigure callback (ROS spinner thread) only stores the
+// requested configuration; the physics thread applies it between steps through the Simulation's
+// live-change API, which refuses bad values with std::invalid_argument. Every change, accepted or
+// refused, becomes a ParameterChange message (published and recorded).
+#include <ros/ros.h>
+
+#include "ibmfem/ros/node.h"
+
+namespace ibmfem_ros {
+
+void SimulationNode::onReconfigure(Config& config, std::uint32_t /*level*/) {
+  {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    pending_ = config;
+  }
+  config_cv_.notify_all();
+  if (started_) return;
+  // First call, from the constructor: the parameters as launched. The physics values the scene set
+  // are the running ones; only an explicitly given ~inflow_speed / ~youngs_modulus / ~damping_ratio
+  // is applied (at the first step boundary, as a recorded change).
+  Config want = config;
+  applied_ = config;
+  applied_.inflow_speed = sim_->inflowSpeed();
+  bool explicit_physics = false;
+  for (const char* name : {"inflow_speed", "youngs_modulus", "damping_ratio"})
+    explicit_physics |= pnh_.hasParam(name);
+  if (!pnh_.hasParam("inflow_speed")) want.inflow_speed = applied_.inflow_speed;
+  if (!explicit_physics) {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    pending_.reset();
+  } else {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    pending_ = want;
+  }
+  applyOutputSettings(applied_);
+  config = applied_;  // what the server then shows and writes back to the parameter server
+}
+
+void SimulationNode::applyOutputSettings(const Config& c) {
+  const double t = sim_->time();
+  const double rates[kGroupCount] = {c.mesh_rate, c.coefficients_rate, c.vorticity_rate, c.status_rate};
+  const int every[kGroupCount] = {c.mesh_every, c.coefficients_every, c.vorticity_every, c.status_every};
+  for (int g = 0; g < kGroupCount; ++g) {
+    if (schedule_[g].rate != rates[g] || schedule_[g].every != every[g]) {
+      schedule_[g].rate = rates[g];
+      schedule_[g].every = std::max(1, every[g]);
+      schedule_[g].next = -1.0;
+      if (t > 0.0) schedule_[g].restart(t);
+    }
+  }
+  opt_.vorticity_scale = c.vorticity_scale;
+  opt_.colour_max = c.colour_max;
+}
+
+bool SimulationNode::applyPending(std::vector<ibmfem::ParameterChange>& changes) {
+  std::optional<Config> want;
+  {
+    std::lock_guard<std::mutex> lock(config_mutex_);
+    want.swap(pending_);
+  }
+  if (!want) return false;
+  bool refused = false;
+  applyConfig(*want, changes, refused);
+  return refused;
+}
+
+void SimulationNode::applyConfig(const Config& want, std::vector<ibmfem::ParameterChange>& changes, bool& refused) {
+  ibmfem::Simulation& sim = *sim_;
+  const double t = sim.time();
+  auto record = [&](const std::string& name, double old_v, double new_v, bool ok, const std::string& why) {
+    changes.push_back(parameterChangeMsg(t, name, old_v, new_v, ok, why, opt_));
+    if (ok) {
+      ROS_INFO("ibmfem_node: t = %.4f s: %s %g -> %g", t, name.c_str(), old_v, new_v);
+    } else {
+      ROS_WARN("ibmfem_node: t = %.4f s: %s = %g refused: %s", t, name.c_str(), new_v, why.c_str());
+      refused = true;
+    }
+  };
+  // Physics through the core's live-change API.
+  if (want.inflow_ramp_time != applied_.inflow_ramp_time) {
+    record("inflow_ramp_time", applied_.inflow_ramp_time, want.inflow_ramp_time, true, "");
+    applied_.inflow_ramp_time = want.inflow_ramp_time;
+  }
+  if (want.inflow_speed != applied_.inflow_speed) {
+    try {
+      sim.setInflowSpeed(want.inflow_speed, applied_.inflow_ramp_time);
+      record("inflow_speed", applied_.inflow_speed, want.inflow_speed, true, "");
+      applied_.inflow_speed = want.inflow_speed;
+    } catch (const std::invalid_argument& e) {
+      record("inflow_speed", applied_.inflow_speed, want.inflow_speed, false, e.what());
+    }
+  }
+  // One value for every elastic body; refused when no body accepts it (all rigid, or a bad value).
+  auto perBody = [&](const char* name, double& current, double value, auto setter) {
+    if (value == current) return;
+    std::string why = sim.bodies().empty() ? "the scene has no body" : "";
+    bool any = false;
+    for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      try {
+        setter(b, value);
+        any = true;
+      } catch (const std::invalid_argument& e) {
+        if (why.empty()) why = e.what();
+      }
+    }
+    record(name, current, value, any, any ? "" : why);
+    if (any) current = value;
+  };
+  perBody("youngs_modulus", applied_.youngs_modulus, want.youngs_modulus,
+          [&](std::size_t b, double v) { sim.setYoungsModulus(b, v); });
+  perBody("damping_ratio", applied_.damping_ratio, want.damping_ratio,
+          [&](std::size_t b, double v) { sim.setDampingRatio(b, v); });
+
+  // Node-side settings: always accepted.
+  auto node_setting = [&](const char* name, auto& current, auto value) {
+    if (value == current) return;
+    record(name, static_cast<double>(current), static_cast<double>(value), true, "");
+    current = value;
+  };
+  node_setting("paused", applied_.paused, want.paused);
+  node_setting("realtime_factor", applied_.realtime_factor, want.realtime_factor);
+  node_setting("mesh_rate", applied_.mesh_rate, want.mesh_rate);
+  node_setting("mesh_every", applied_.mesh_every, want.mesh_every);
+  node_setting("coefficients_rate", applied_.coefficients_rate, want.coefficients_rate);
+  node_setting("coefficients_every", applied_.coefficients_every, want.coefficients_every);
+  node_setting("vorticity_rate", applied_.vorticity_rate, want.vorticity_rate);
+  node_setting("vorticity_every", applied_.vorticity_every, want.vorticity_every);
+  node_setting("status_rate", applied_.status_rate, want.status_rate);
+  node_setting("status_every", applied_.status_every, want.status_every);
+  node_setting("vorticity_scale", applied_.vorticity_scale, want.vorticity_scale);
+  node_setting("colour_max", applied_.colour_max, want.colour_max);
+  applyOutputSettings(applied_);
+}
+
+}  // namespace ibmfem_ros
