@@ -114,3 +114,12 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(${name} ibmfem_run)
   endforeach()
 endif()
+
+# ROS tests (rostest; each starts its own master): topics and rates, live reconfiguration, recording
+# and analysis, SIGINT/SIGTERM closing the bag, an rviz screenshot under Xvfb.
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  foreach(t topics reconfigure record signals screenshot)
+    add_rostest(test/ros/${t}.test DEPENDENCIES ibmfem_node ibmfem_run)
+  endforeach()
+endif()

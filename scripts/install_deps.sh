@@ -11,7 +11,7 @@ PKGS=(
   python3-rostopic python3-rosnode python3-rosparam rosbash rosout
   libeigen3-dev libsuitesparse-dev libfftw3-dev libgmsh-dev libspectra-dev libyaml-cpp-dev libpng-dev
   libgtest-dev python3-matplotlib python3-numpy
-  rviz xvfb imagemagick
+  rviz xvfb imagemagick python3-geometry-msgs python3-visualization-msgs python3-sensor-msgs
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""rostest: rviz (config/airfoil.rviz) under Xvfb draws the mesh. In the screenshot the render area is the
+largest block of rviz's background colour (48, 48, 48); inside it, at least 2000 pixels (the cylinder of
+D = 1 m at 150 px/m covers ~17000) must differ from the background, and their centroid must lie in the
+middle half of the render area (where the body is)."""
+import os
+import shutil
+import subprocess
+import sys
+import time
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+
+BG = np.array([48, 48, 48])
+W, H = 1280, 1024
+
+
+def grab(display, path):
+    subprocess.run(["import", "-display", display, "-window", "root", path], check=True, timeout=30,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    raw = subprocess.run(["convert", path, "-depth", "8", "rgb:-"], check=True, timeout=30,
+                         stdout=subprocess.PIPE).stdout
+    return np.frombuffer(raw, dtype=np.uint8).reshape(H, W, 3).astype(int)
+
+
+def analyse(img):
+    """(render box, differing pixel count, centroid) or None when no render area is visible."""
+    bg = np.all(img == BG, axis=2)
+    rows = np.where(bg.sum(axis=1) > 200)[0]
+    cols = np.where(bg.sum(axis=0) > 200)[0]
+    if len(rows) == 0 or len(cols) == 0:
+        return None
+    r0, r1, c0, c1 = rows[0], rows[-1], cols[0], cols[-1]
+    box = img[r0:r1 + 1, c0:c1 + 1]
+    diff = np.abs(box - BG).max(axis=2) > 30
+    n = int(diff.sum())
+    if n == 0:
+        return (r0, r1, c0, c1), 0, None
+    ys, xs = np.nonzero(diff)
+    return (r0, r1, c0, c1), n, (r0 + ys.mean(), c0 + xs.mean())
+
+
+class ScreenshotTest(unittest.TestCase):
+    def test_rviz_shows_mesh(self):
+        for tool in ("Xvfb", "rviz", "import", "convert"):
+            if shutil.which(tool) is None:
+                self.fail("%s is not installed (scripts/install_deps.sh installs it)" % tool)
+        num = next(n for n in range(91, 200) if not os.path.exists("/tmp/.X11-unix/X%d" % n)
+                   and not os.path.exists("/tmp/.X%d-lock" % n))
+        display = ":%d" % num
+        xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "%dx%dx24" % (W, H), "-nolisten", "tcp"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        time.sleep(2.0)
+        if xvfb.poll() is not None:
+            reason = "no X server could be started: Xvfb exited with %s: %s" % (
+                xvfb.returncode, xvfb.stderr.read().decode(errors="replace")[-300:])
+            print(reason)
+            self.skipTest(reason)
+        env = dict(os.environ, DISPLAY=display)
+        rviz = subprocess.Popen(["rviz", "-d", rospy.get_param("~rviz_config")], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        shot = "/tmp/ibmfem_test_screenshot_%d.png" % os.getpid()
+        result = None
+        try:
+            deadline = time.time() + 90
+            while time.time() < deadline:
+                time.sleep(3.0)
+                self.assertIsNone(rviz.poll(), "rviz exited")
+                result = analyse(grab(display, shot))
+                if result and result[1] >= 2000:
+                    break
+        finally:
+            rviz.terminate()
+            try:
+                rviz.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                rviz.kill()
+            xvfb.terminate()
+            xvfb.wait(timeout=10)
+        print("screenshot %s: render area rows/cols %s, %s differing pixels, centroid %s" %
+              (shot, result and result[0], result and result[1], result and result[2]))
+        self.assertIsNotNone(result, "no rviz render area in the screenshot")
+        (r0, r1, c0, c1), n, centroid = result
+        self.assertGreater((r1 - r0) * (c1 - c0), 200 * 200, "render area too small")
+        self.assertGreaterEqual(n, 2000, "the mesh is not drawn")
+        cy, cx = centroid
+        self.assertTrue(r0 + 0.25 * (r1 - r0) < cy < r1 - 0.25 * (r1 - r0), "mesh not in the middle (rows)")
+        self.assertTrue(c0 + 0.25 * (c1 - c0) < cx < c1 - 0.25 * (c1 - c0), "mesh not in the middle (cols)")
+
+
+if __name__ == "__main__":
+    rospy.init_node("test_screenshot", anonymous=True)
+    rostest.rosrun("ibmfem", "test_screenshot", ScreenshotTest, sys.argv)
