@@ -62,6 +62,7 @@ SimulationNode::SimulationNode(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh
   scene_pub_ = nh_.advertise<std_msgs::String>("scene", 1, true);
   if (publish_clock_) clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
 
+  for (const char* name : {"inflow_speed", "inflow_ramp_time", "youngs_modulus", "damping_ratio"}) pnh_.deleteParam(name);
   // The server calls onReconfigure once with the parameters (launch values or the cfg defaults).
   server_ = std::make_unique<dynamic_reconfigure::Server<Config>>(server_mutex_, pnh_);
   server_->setCallback([this](Config& c, std::uint32_t level) { onReconfigure(c, level); });

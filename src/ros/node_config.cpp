@@ -15,22 +15,14 @@ void SimulationNode::onReconfigure(Config& config, std::uint32_t /*level*/) {
   }
   config_cv_.notify_all();
   if (started_) return;
-  // First call, from the constructor: the parameters as launched. The physics values the scene set
-  // are the running ones; only an explicitly given ~inflow_speed / ~youngs_modulus / ~damping_ratio
-  // is applied (at the first step boundary, as a recorded change).
-  Config want = config;
+  // First call, from the constructor: the parameters as launched, except the physics values, which
+  // are the scene's (the constructor deleted stale ~inflow_speed etc. left by an earlier run on this
+  // master); physics changes come only live.
   applied_ = config;
   applied_.inflow_speed = sim_->inflowSpeed();
-  bool explicit_physics = false;
-  for (const char* name : {"inflow_speed", "youngs_modulus", "damping_ratio"})
-    explicit_physics |= pnh_.hasParam(name);
-  if (!pnh_.hasParam("inflow_speed")) want.inflow_speed = applied_.inflow_speed;
-  if (!explicit_physics) {
+  {
     std::lock_guard<std::mutex> lock(config_mutex_);
     pending_.reset();
-  } else {
-    std::lock_guard<std::mutex> lock(config_mutex_);
-    pending_ = want;
   }
   applyOutputSettings(applied_);
   config = applied_;  // what the server then shows and writes back to the parameter server
