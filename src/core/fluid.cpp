@@ -103,15 +103,7 @@ void FluidSolver::project(double dt) {
 #pragma omp parallel for num_threads(params_.threads) schedule(static)
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) p_(i, j) = sol_[static_cast<std::size_t>(j) * g.nx + i];
-  // Pressure ghosts: Neumann copies or periodic wraps (used only by post-processing).
-  for (int j = 0; j < g.ny; ++j) {
-    p_(-1, j) = g.nx > 0 && boundary_.conditions().periodic(0) ? p_(g.nx - 1, j) : p_(0, j);
-    p_(g.nx, j) = boundary_.conditions().periodic(0) ? p_(0, j) : p_(g.nx - 1, j);
-  }
-  for (int i = -1; i <= g.nx; ++i) {
-    p_(i, -1) = boundary_.conditions().periodic(1) ? p_(i, g.ny - 1) : p_(i, 0);
-    p_(i, g.ny) = boundary_.conditions().periodic(1) ? p_(i, 0) : p_(i, g.ny - 1);
-  }
+  fillScalarGhosts(p_);  // for the gradient on periodic faces and for post-processing
   times_.poisson += since(t0);
 
   t0 = Clock::now();
@@ -119,6 +111,19 @@ void FluidSolver::project(double dt) {
   boundary_.fillGhosts(u_);
   time_ += dt;
   times_.boundary += since(t0);
+}
+
+void FluidSolver::fillScalarGhosts(Field& f) const {
+  const Grid& g = grid_;
+  const bool px = boundary_.conditions().periodic(0), py = boundary_.conditions().periodic(1);
+  for (int j = 0; j < g.ny; ++j) {
+    f(-1, j) = px ? f(g.nx - 1, j) : f(0, j);
+    f(g.nx, j) = px ? f(0, j) : f(g.nx - 1, j);
+  }
+  for (int i = -1; i <= g.nx; ++i) {
+    f(i, -1) = py ? f(i, g.ny - 1) : f(i, 0);
+    f(i, g.ny) = py ? f(i, 0) : f(i, g.ny - 1);
+  }
 }
 
 void FluidSolver::correctVelocity(const Field& phi, double dt, int ci0, int cj0, int ci1, int cj1) {

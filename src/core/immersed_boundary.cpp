@@ -102,16 +102,7 @@ void ImmersedBoundary::correctGlobal(FluidSolver& fluid, double dt) {
       phi_(i, j) = phi;
       p(i, j) += phi;  // eq. 2.23
     }
-  // Ghosts of phi as for the pressure (Neumann copies or periodic wraps), for the faces at the boundary.
-  const bool px = fluid.boundary().conditions().periodic(0), py = fluid.boundary().conditions().periodic(1);
-  for (int j = 0; j < g.ny; ++j) {
-    phi_(-1, j) = px ? phi_(g.nx - 1, j) : phi_(0, j);
-    phi_(g.nx, j) = px ? phi_(0, j) : phi_(g.nx - 1, j);
-  }
-  for (int i = -1; i <= g.nx; ++i) {
-    phi_(i, -1) = py ? phi_(i, g.ny - 1) : phi_(i, 0);
-    phi_(i, g.ny) = py ? phi_(i, 0) : phi_(i, g.ny - 1);
-  }
+  fluid.fillScalarGhosts(phi_);  // as for the pressure: the faces at periodic boundaries need them
   fluid.correctVelocity(phi_, dt, 0, 0, g.nx - 1, g.ny - 1);  // eq. 2.22
 }
 

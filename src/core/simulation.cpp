@@ -3,17 +3,13 @@
 #include <cmath>
 #include <sstream>
 
+#include "ibmfem/core/format.h"
 #include "ibmfem/core/yaml_reader.h"
 
 namespace ibmfem {
 
 namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+const auto fmt = formatNumber;
 }  // namespace
 
 double bodyReferenceLength(const Body& b, const Scene& s) {

@@ -4,17 +4,14 @@
 #include <sstream>
 
 #include "ibmfem/core/simulation.h"
+
+#include "ibmfem/core/format.h"
 #include "ibmfem/core/solid/elasticity.h"
 
 namespace ibmfem {
 
 namespace {
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+const auto fmt = formatNumber;
 }  // namespace
 
 void Simulation::step() {

@@ -67,6 +67,10 @@ class FluidSolver {
   /// built for the projection; used by the whole-domain second-stage correction.
   void solvePoisson(const std::vector<double>& rhs, std::vector<double>& x) { poisson_->solve(rhs, x); }
 
+  /// Ghosts of a cell-centred scalar (pressure, phi) as the pressure sees the boundaries: periodic
+  /// wraps or Neumann copies.
+  void fillScalarGhosts(Field& f) const;
+
   /// Max |div u| over the cells [1/s].
   double maxDivergence() const;
   /// Velocity-gradient scale max|u|/min(dx,dy) [1/s], for relative divergence checks.
