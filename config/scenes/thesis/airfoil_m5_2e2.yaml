@@ -16,7 +16,7 @@ boundary:
   top: {type: periodic}
 bodies:
   - name: airfoil
-    shape: {type: naca, code: "0012", chord: 1.0, angle_of_attack: -5.0, leading_edge: [0.0, 0.0], points: 128}
+    shape: {type: naca, code: "0012", chord: 1.0, angle_of_attack: -5.0, leading_edge: [0.0, 0.0], points: 128, cosine_spacing: false}  # uniform in x: no sliver elements at the sharp trailing edge
     solid:
       youngs_modulus: 2e2
       poisson_ratio: 0.45
