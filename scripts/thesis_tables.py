@@ -52,6 +52,11 @@ def dominant_frequency(t, y):
     return float(freqs[k])
 
 
+def oscillating(y):
+    """True when the signal moves by more than 1e-3 of its size over the window (else it is steady)."""
+    return len(y) > 2 and float(np.ptp(y)) > 1e-3 * max(float(np.max(np.abs(y))), 1e-12) + 1e-9
+
+
 def read_series(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
@@ -74,6 +79,8 @@ def read_summary(path):
 def fmt(v, digits=3):
     if v is None:
         return "-nil-"
+    if isinstance(v, str):
+        return v
     if isinstance(v, float) and not np.isfinite(v):
         return "n/a"
     return f"{v:.{digits}g}" if abs(v) < 0.01 else f"{v:.{digits}f}"
@@ -135,8 +142,9 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     rows = []
     for angle in ("m5", "m10"):
-        for e in ("rigid", "5p5e6", "2e2", "1e2"):
-            case = f"airfoil_{angle}_{e}"
+        for variant in ("rigid", "5p5e6", "2e2", "1e2", "2e2_nonlinear", "1e2_nonlinear"):
+            e = variant.replace("_nonlinear", "")
+            case = f"airfoil_{angle}_{variant}"
             run = os.path.join(args.runs, case)
             ts = os.path.join(run, "timeseries.csv")
             if not os.path.exists(ts):
@@ -147,14 +155,19 @@ def main():
             t = s["time [s]"]
             window = args.window or (0.5 * t[-1], t[-1])
             m = (t >= window[0]) & (t <= window[1])
-            f_cl = dominant_frequency(t[m], s["airfoil_cl [-]"][m])
-            f_te = dominant_frequency(t[m], s["airfoil_te_dy [m]"][m]) if "airfoil_te_dy [m]" in s else None
+            cl_w = s["airfoil_cl [-]"][m]
+            f_cl = dominant_frequency(t[m], cl_w) if oscillating(cl_w) else "steady"
+            f_te = None
+            if "airfoil_te_dy [m]" in s:
+                te_w = s["airfoil_te_dy [m]"][m]
+                f_te = dominant_frequency(t[m], te_w) if oscillating(te_w) else "steady"
             mode1 = float(summ["mode1_hz"]) if "mode1_hz" in summ else None
             thesis = THESIS[(angle, e)]
             rows.append(dict(angle=angle, e=e, case=CASE_NO[e], f_cl=f_cl, f_te=f_te, mode1=mode1, thesis=thesis,
                              cl_mean=float(np.mean(s["airfoil_cl [-]"][m])), cd_mean=float(np.mean(s["airfoil_cd [-]"][m])),
                              t_end=float(t[-1]), status=summ.get("status", "?"), wall=float(summ.get("wall_seconds", "nan")),
-                             window=window, te_amp=(0.5 * float(np.ptp(s["airfoil_te_dy [m]"][m])) if f_te is not None else None)))
+                             window=window, te_amp=(0.5 * float(np.ptp(s["airfoil_te_dy [m]"][m])) if f_te is not None else None),
+                             nonlinear=variant.endswith("_nonlinear")))
             figures(case, s, window, run, args.out)
     with open(os.path.join(args.out, "tables.md"), "w") as md:
         for angle, table in (("m5", "4.3"), ("m10", "4.4")):
@@ -167,7 +180,8 @@ def main():
                 if r["angle"] != angle:
                     continue
                 th = r["thesis"]
-                md.write(f"| {r['case']} | {LABEL[r['e']]} | {fmt(th[0])} | {fmt(r['f_cl'])} | {fmt(th[1])} | {fmt(r['f_te'])} "
+                model = " (nonlinear solid)" if r["nonlinear"] else ""
+                md.write(f"| {r['case']}{model} | {LABEL[r['e']]} | {fmt(th[0])} | {fmt(r['f_cl'])} | {fmt(th[1])} | {fmt(r['f_te'])} "
                          f"| {fmt(th[2], 4)} | {fmt(r['mode1'], 4)} | {r['cl_mean']:.3f} | {r['cd_mean']:.3f} "
                          f"| {fmt(r['te_amp'])} | {r['status']} to t = {r['t_end']:.1f} s, window "
                          f"[{r['window'][0]:.0f}, {r['window'][1]:.0f}] s | {r['wall']:.0f} |\n")
