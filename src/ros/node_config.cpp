@@ -20,6 +20,15 @@ void SimulationNode::onReconfigure(Config& config, std::uint32_t /*level*/) {
   // master); physics changes come only live.
   applied_ = config;
   applied_.inflow_speed = sim_->inflowSpeed();
+  // E and zeta: those of the first elastic body (one value for all of them in the cfg); with no
+  // elastic body the cfg defaults stay (any change of them is then refused).
+  for (std::size_t b = 0; b < sim_->bodies().size(); ++b) {
+    if (const ibmfem::ElasticMember* m = sim_->elasticMember(b)) {
+      applied_.youngs_modulus = m->params().youngs_modulus;
+      applied_.damping_ratio = m->params().damping_ratio;
+      break;
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(config_mutex_);
     pending_.reset();
@@ -82,17 +91,30 @@ void SimulationNode::applyConfig(const Config& want, std::vector<ibmfem::Paramet
       record("inflow_speed", applied_.inflow_speed, want.inflow_speed, false, e.what());
     }
   }
-  // One value for every elastic body; refused when no body accepts it (all rigid, or a bad value).
+  // One value for every elastic body (rigid bodies are skipped); refused when the scene has no
+  // elastic body or when the core refuses the value for every elastic body, with the core's reason.
   auto perBody = [&](const char* name, double& current, double value, auto setter) {
     if (value == current) return;
-    std::string why = sim.bodies().empty() ? "the scene has no body" : "";
-    bool any = false;
+    std::string why;
+    bool any = false, elastic = false;
     for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
+      if (!sim.elasticMember(b)) continue;
+      elastic = true;
       try {
         setter(b, value);
         any = true;
       } catch (const std::invalid_argument& e) {
         if (why.empty()) why = e.what();
+      }
+    }
+    if (!elastic) {  // the core's own refusal, naming the (first) rigid body
+      why = "the scene has no body";
+      if (!sim.bodies().empty()) {
+        try {
+          setter(0, value);
+        } catch (const std::invalid_argument& e) {
+          why = e.what();
+        }
       }
     }
     record(name, current, value, any, any ? "" : why);
