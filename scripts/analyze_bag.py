@@ -6,6 +6,7 @@ usage: analyze_bag.py BAG [--out DIR] [--transient T] [--frames N]
 Writes into DIR (default: BAG without .bag, plus _analysis):
   coefficients.png   Cl, Cd (and Cm) against simulated time, one line per body
   parameters.png     inflow speed U0 and Young's modulus E against time, changes marked (refused ones too)
+  trailing_edge.png  trailing-edge displacement dx, dy against time (elastic bodies only)
   vorticity/frame_NNNN.png   up to N vorticity images (evenly spaced over the run)
   frequencies.csv    the frequency table
 and prints a text summary: topics and counts, per body mean and amplitude of Cd and Cl, and the dominant
@@ -60,8 +61,9 @@ def read(bag_path):
             data["counts"][topic] += 1
             name = topic.rsplit("/", 1)[-1]
             if name == "coefficients":
-                te = msg.tracked_dy[0] if len(msg.tracked_dy) else float("nan")
-                data["coef"][msg.body].append((msg.sim_time, msg.cl, msg.cd, msg.cm, msg.inflow_speed, te))
+                te_dy = msg.tracked_dy[0] if len(msg.tracked_dy) else float("nan")
+                te_dx = msg.tracked_dx[0] if len(msg.tracked_dx) else float("nan")
+                data["coef"][msg.body].append((msg.sim_time, msg.cl, msg.cd, msg.cm, msg.inflow_speed, te_dy, te_dx))
             elif name == "parameter_changes":
                 data["changes"].append((msg.header.stamp.to_sec(), msg.name, msg.old_value, msg.new_value,
                                         msg.accepted, msg.reason))
@@ -90,7 +92,7 @@ def plot_coefficients(data, out):
     return path
 
 
-def plot_parameters(data, out):
+def plot_parameters(data, scene, out):
     fig, (au, ae) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
     for body, rows in data["coef"].items():
         a = np.array(rows)
@@ -103,6 +105,11 @@ def plot_parameters(data, out):
         ax.plot([t], [new], "o" if ok else "x", color="g" if ok else "r")
         ax.axvline(t, color="g" if ok else "r", lw=0.5)
     es = [(t, new) for t, name, _, new, ok, _ in data["changes"] if name == "youngs_modulus" and ok]
+    e0 = scene_youngs_modulus(scene)
+    if e0 is not None and data["coef"]:
+        t_first = min(rows[0][0] for rows in data["coef"].values())
+        t_last = max(rows[-1][0] for rows in data["coef"].values())
+        es = [(t_first, e0)] + es + [(t_last, es[-1][1] if es else e0)]
     if es:
         ae.step([e[0] for e in es], [e[1] for e in es], where="post")
     au.set_ylabel("U0 [m/s]")
@@ -110,6 +117,39 @@ def plot_parameters(data, out):
     ae.set_xlabel("simulated time [s]  (o accepted, x refused)")
     fig.tight_layout()
     path = os.path.join(out, "parameters.png")
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
+def scene_youngs_modulus(scene):
+    """E [Pa] of the scene's first elastic body, or None (no elastic body)."""
+    for b in (scene or {}).get("bodies", []) or []:
+        solid = b.get("solid") or {}
+        if solid and not solid.get("rigid", False) and "youngs_modulus" in solid:
+            return float(solid["youngs_modulus"])
+    return None
+
+
+def plot_trailing_edge(data, out):
+    """Trailing-edge displacement history of the elastic bodies; None when every body is rigid."""
+    elastic = {b: np.array(r) for b, r in data["coef"].items() if not np.all(np.isnan(np.array(r)[:, 5]))}
+    if not elastic:
+        return None
+    fig, (ax, ay) = plt.subplots(2, 1, figsize=(8, 5), sharex=True)
+    for body, a in elastic.items():
+        ax.plot(a[:, 0], a[:, 6], label=body)
+        ay.plot(a[:, 0], a[:, 5], label=body)
+    for t, name, _, _, ok, _ in data["changes"]:
+        if name in ("youngs_modulus", "damping_ratio", "inflow_speed"):
+            for axis in (ax, ay):
+                axis.axvline(t, color="g" if ok else "r", lw=0.5)
+    ax.set_ylabel("TE dx [m]")
+    ay.set_ylabel("TE dy [m]")
+    ay.set_xlabel("simulated time [s]  (lines: parameter changes, green accepted, red refused)")
+    ax.legend()
+    fig.tight_layout()
+    path = os.path.join(out, "trailing_edge.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
@@ -171,6 +211,10 @@ def main():
         for col, label in ((1, "Cl"), (2, "Cd")):
             print("body %s, t >= %.3f s: %s mean %.4f, amplitude %.4f" %
                   (body, t0, label, w[:, col].mean(), 0.5 * (w[:, col].max() - w[:, col].min())))
+        if not np.all(np.isnan(a[:, 5])):
+            print("body %s: trailing-edge dy: final %.4g m, max |dy| %.4g m; t >= %.3f s: mean %.4g m, amplitude %.4g m" %
+                  (body, a[-1, 5], np.nanmax(np.abs(a[:, 5])), t0, np.nanmean(w[:, 5]),
+                   0.5 * (np.nanmax(w[:, 5]) - np.nanmin(w[:, 5]))))
         for col, label in ((1, "Cl"), (5, "trailing-edge dy")):
             f = float("nan") if np.all(np.isnan(w[:, col])) else dominant_frequency(w[:, 0], w[:, col])
             table.append((body, label, t0, w[-1, 0], f, f * ref_len / u0))
@@ -183,7 +227,10 @@ def main():
             fcsv.write("%s,%s,%g,%g,%g,%g\n" % (body, label, a, b, f, st))
     written = []
     if data["coef"]:
-        written += [plot_coefficients(data, out), plot_parameters(data, out)]
+        written += [plot_coefficients(data, out), plot_parameters(data, scene, out)]
+        te_plot = plot_trailing_edge(data, out)
+        if te_plot:
+            written.append(te_plot)
     written += write_frames(data, out, args.frames)
     print("wrote %d files into %s: %s" % (len(written) + 1, out, ", ".join(os.path.basename(p) for p in written[:3])
                                            + (" ..." if len(written) > 3 else "")))
