@@ -116,10 +116,11 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # ROS tests (rostest; each starts its own master): topics and rates, live reconfiguration, recording
-# and analysis, SIGINT/SIGTERM closing the bag, an rviz screenshot under Xvfb.
+# and analysis, SIGINT/SIGTERM closing the bag, an rviz screenshot under Xvfb; the elastic airfoil
+# (mesh, solid_state, live E and damping, bag analysis) and its rviz screenshot.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t topics reconfigure record signals screenshot)
+  foreach(t topics reconfigure record signals screenshot elastic screenshot_elastic)
     add_rostest(test/ros/${t}.test DEPENDENCIES ibmfem_node ibmfem_run)
   endforeach()
 endif()

@@ -1,8 +1,12 @@
 #!/usr/bin/python3
 """rostest: rviz (config/airfoil.rviz) under Xvfb draws the mesh. In the screenshot the render area is the
-largest block of rviz's background colour (48, 48, 48); inside it, at least 2000 pixels (the cylinder of
-D = 1 m at 150 px/m covers ~17000) must differ from the background, and their centroid must lie in the
-middle half of the render area (where the body is)."""
+largest block of rviz's background colour (48, 48, 48); inside it, at least ~min_pixels pixels (default 2000:
+the cylinder of D = 1 m at 150 px/m covers ~17000) must differ from the background, and their centroid must
+lie in the middle half of the render area (where the body is).
+
+With ~elastic (the coarse elastic airfoil): the differing pixels must span the chord (1 m = 150 px wide,
+±25 %) and show the displacement colouring: both blue pixels (nodes near the fixed points) and red/yellow
+ones (the displaced trailing edge), where a rigid body is one flat orange."""
 import os
 import shutil
 import subprocess
@@ -26,8 +30,19 @@ def grab(display, path):
     return np.frombuffer(raw, dtype=np.uint8).reshape(H, W, 3).astype(int)
 
 
+def colours(img, box, diff):
+    """Bounding-box width [px] of the differing pixels, and the counts of blue and of red/yellow ones."""
+    r0, r1, c0, c1 = box
+    sub = img[r0:r1 + 1, c0:c1 + 1][diff]
+    xs = np.nonzero(diff)[1]
+    r, g, b = sub[:, 0], sub[:, 1], sub[:, 2]
+    blue = int(np.sum((b > r + 60) & (b > 100)))
+    warm = int(np.sum((r > b + 60) & (r > 100)))
+    return int(xs.max() - xs.min() + 1), blue, warm
+
+
 def analyse(img):
-    """(render box, differing pixel count, centroid) or None when no render area is visible."""
+    """(render box, differing pixel count, centroid, diff mask) or None when no render area is visible."""
     bg = np.all(img == BG, axis=2)
     rows = np.where(bg.sum(axis=1) > 200)[0]
     cols = np.where(bg.sum(axis=0) > 200)[0]
@@ -38,9 +53,9 @@ def analyse(img):
     diff = np.abs(box - BG).max(axis=2) > 30
     n = int(diff.sum())
     if n == 0:
-        return (r0, r1, c0, c1), 0, None
+        return (r0, r1, c0, c1), 0, None, diff
     ys, xs = np.nonzero(diff)
-    return (r0, r1, c0, c1), n, (r0 + ys.mean(), c0 + xs.mean())
+    return (r0, r1, c0, c1), n, (r0 + ys.mean(), c0 + xs.mean()), diff
 
 
 class ScreenshotTest(unittest.TestCase):
@@ -63,15 +78,22 @@ class ScreenshotTest(unittest.TestCase):
         rviz = subprocess.Popen(["rviz", "-d", rospy.get_param("~rviz_config")], env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         shot = "/tmp/ibmfem_test_screenshot_%d.png" % os.getpid()
-        result = None
+        min_pixels = int(rospy.get_param("~min_pixels", 2000))
+        elastic = bool(rospy.get_param("~elastic", False))
+        result, img, extra = None, None, None
         try:
             deadline = time.time() + 90
             while time.time() < deadline:
                 time.sleep(3.0)
                 self.assertIsNone(rviz.poll(), "rviz exited")
-                result = analyse(grab(display, shot))
-                if result and result[1] >= 2000:
-                    break
+                img = grab(display, shot)
+                result = analyse(img)
+                if result and result[1] >= min_pixels:
+                    if not elastic:
+                        break
+                    extra = colours(img, result[0], result[3])
+                    if extra[1] >= 30 and extra[2] >= 30:  # colouring visible (the solid has deformed)
+                        break
         finally:
             rviz.terminate()
             try:
@@ -83,9 +105,15 @@ class ScreenshotTest(unittest.TestCase):
         print("screenshot %s: render area rows/cols %s, %s differing pixels, centroid %s" %
               (shot, result and result[0], result and result[1], result and result[2]))
         self.assertIsNotNone(result, "no rviz render area in the screenshot")
-        (r0, r1, c0, c1), n, centroid = result
+        (r0, r1, c0, c1), n, centroid, _ = result
         self.assertGreater((r1 - r0) * (c1 - c0), 200 * 200, "render area too small")
-        self.assertGreaterEqual(n, 2000, "the mesh is not drawn")
+        self.assertGreaterEqual(n, min_pixels, "the mesh is not drawn")
+        if elastic:
+            width, blue, warm = extra if extra else colours(img, result[0], result[3])
+            print("elastic mesh: %d px wide, %d blue and %d red/yellow pixels" % (width, blue, warm))
+            self.assertTrue(0.75 * 150 < width < 1.25 * 150, "the drawn body is not the 1 m chord at 150 px/m")
+            self.assertGreaterEqual(blue, 30, "no low-displacement (blue) colour in the mesh")
+            self.assertGreaterEqual(warm, 30, "no high-displacement (red/yellow) colour in the mesh")
         cy, cx = centroid
         self.assertTrue(r0 + 0.25 * (r1 - r0) < cy < r1 - 0.25 * (r1 - r0), "mesh not in the middle (rows)")
         self.assertTrue(c0 + 0.25 * (c1 - c0) < cx < c1 - 0.25 * (c1 - c0), "mesh not in the middle (cols)")
