@@ -1,9 +1,12 @@
 <!-- Runs a scene in ibmfem_node, records every topic to a bag and shows it in rviz.
      roslaunch ibmfem airfoil.launch [scene:=FILE] [rviz:=false] [record:=false] [bag:=FILE]
-                                     [use_sim_time:=false] [realtime_factor:=1] -->
+                                     [use_sim_time:=false] [realtime_factor:=1] [end_time:=T]
+                                     [exit_on_finish:=true]
+     Headless: roslaunch ibmfem airfoil.launch rviz:=false [end_time:=1 exit_on_finish:=true] -->
 <launch>
-  <!-- The default scene. When the elastic coupling lands this becomes the elastic -5 deg NACA 0012
-       with E = 2e2 Pa: change this one line. -->
+  <!-- The default scene: the thesis's case III, the elastic -5 deg NACA 0012 with E = 2e2 Pa (400 x 300,
+       dt 0.003 s, to t = 20 s; slower than real time). For a fast elastic demo:
+       scene:=$(find ibmfem)/config/scenes/airfoil_coarse_elastic.yaml -->
   <arg name="scene" default="$(find ibmfem)/config/scenes/default.yaml"/>
   <arg name="rviz" default="true"/>
   <arg name="record" default="true"/>
