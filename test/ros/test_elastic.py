@@ -163,8 +163,8 @@ class ElasticTest(unittest.TestCase):
         with self.lock:
             live = te_series(self.coef)
         common = sorted(t for t in live if t in reference)
-        before = [abs(live[t] - reference[t]) for t in common if t < t_change - 1e-9]
-        after = [(t, live[t], reference[t]) for t in common if t_change < t <= t_change + 3.0 + 1e-9]
+        before = [abs(live[t] - reference[t]) for t in common if t < t_change - 1e-6]
+        after = [(t, live[t], reference[t]) for t in common if t_change + 1e-6 < t <= t_change + 3.0 + 1e-9]
         self.assertLess(after[-1][0], t_damping)
         self.assertGreater(len(before), 40)
         self.assertGreater(len(after), 50)

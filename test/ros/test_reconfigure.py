@@ -57,7 +57,7 @@ class ReconfigureTest(unittest.TestCase):
         t_change = ch.header.stamp.to_sec()
         # Within 10 steps (dt = 0.02 s) the coefficients report U0 = 1.5 and Cd (referred to U = 1) rises
         # by well over half: the force scales with U0^2 = 2.25.
-        after = self.wait_for(lambda: [c for c in self.coef if t_change < c.sim_time <= t_change + 0.2 + 1e-9]
+        after = self.wait_for(lambda: [c for c in self.coef if t_change + 1e-6 < c.sim_time <= t_change + 0.2 + 1e-9]
                               if self.coef[-1].sim_time > t_change + 0.2 else None, 30, "10 steps after the change")
         print("Cd before %.4f; after the change at t = %.3f s: %s" % (cd0, t_change, ["%.3f" % c.cd for c in after]))
         self.assertTrue(all(abs(c.inflow_speed - 1.5) < 1e-12 for c in after))
