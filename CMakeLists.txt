@@ -123,4 +123,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t topics reconfigure record signals screenshot elastic screenshot_elastic)
     add_rostest(test/ros/${t}.test DEPENDENCIES ibmfem_node ibmfem_run)
   endforeach()
+  # Conversions of an elastic body's state into msgs (no master needed).
+  catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp)
+  target_link_libraries(test_ros_conversions ibmfem_ros gtest_main)
+  target_compile_definitions(test_ros_conversions PRIVATE IBMFEM_SCENES="${PROJECT_SOURCE_DIR}/config/scenes")
 endif()

@@ -1,0 +1,119 @@
+// Core -> msgs conversions of an elastic body (no master needed): the coloured TRIANGLE_LIST of the
+// deformed FEM mesh in both colourings, solid_state and the tracked displacements in coefficients.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ibmfem/core/scene.h"
+#include "ibmfem/ros/conversions.h"
+
+namespace {
+
+using ibmfem::Simulation;
+using ibmfem_ros::ConversionOptions;
+
+bool isColour(const std_msgs::ColorRGBA& c, float r, float g, float b) {
+  return std::abs(c.r - r) < 1e-6f && std::abs(c.g - g) < 1e-6f && std::abs(c.b - b) < 1e-6f;
+}
+
+class ElasticConversions : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ibmfem::Scene scene = ibmfem::loadScene(std::string(IBMFEM_SCENES) + "/airfoil_coarse_elastic.yaml");
+    sim_ = new Simulation(scene);
+    for (int i = 0; i < 200; ++i) sim_->step();  // t = 1.5 s: deformed
+  }
+  static void TearDownTestSuite() { delete sim_; }
+  static Simulation* sim_;
+};
+Simulation* ElasticConversions::sim_ = nullptr;
+
+TEST_F(ElasticConversions, MeshColouredByDisplacement) {
+  const ibmfem::SolidView v = sim_->solidView(0);
+  ASSERT_TRUE(v.elastic);
+  const visualization_msgs::Marker m = ibmfem_ros::meshMarker(*sim_, 0, ConversionOptions{});
+  EXPECT_EQ(m.type, visualization_msgs::Marker::TRIANGLE_LIST);
+  ASSERT_EQ(m.points.size(), 3 * v.triangles.size());
+  ASSERT_EQ(m.colors.size(), m.points.size());
+  std::vector<double> d(v.positions.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = (v.positions[i] - v.rest_positions[i]).norm();
+  const double dmax = *std::max_element(d.begin(), d.end());
+  ASSERT_GT(dmax, 1e-4);
+  int red = 0, blue = 0;
+  for (std::size_t t = 0; t < v.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int i = v.triangles[t][k];
+      const std::size_t p = 3 * t + k;
+      EXPECT_DOUBLE_EQ(m.points[p].x, v.positions[i].x());  // deformed, not rest, positions
+      EXPECT_DOUBLE_EQ(m.points[p].y, v.positions[i].y());
+      if (d[i] == dmax) { EXPECT_TRUE(isColour(m.colors[p], 1, 0, 0)); ++red; }
+      if (d[i] == 0.0) { EXPECT_TRUE(isColour(m.colors[p], 0, 0, 1)); ++blue; }  // fixed nodes
+      EXPECT_FLOAT_EQ(m.colors[p].a, 1.0f);
+    }
+  EXPECT_GT(red, 0);
+  EXPECT_GT(blue, 0);
+
+  // A fixed top of the scale far above the maximum: every vertex at the blue end.
+  ConversionOptions opt;
+  opt.colour_max = 1e3;
+  const visualization_msgs::Marker low = ibmfem_ros::meshMarker(*sim_, 0, opt);
+  for (const auto& c : low.colors) EXPECT_LT(c.g, 0.01f);
+}
+
+TEST_F(ElasticConversions, MeshColouredByVonMisesAveragedPerVertex) {
+  const ibmfem::SolidView v = sim_->solidView(0);
+  ASSERT_EQ(v.von_mises.size(), v.triangles.size());
+  std::vector<double> sum(v.positions.size(), 0.0);
+  std::vector<int> n(v.positions.size(), 0);
+  for (std::size_t t = 0; t < v.triangles.size(); ++t)
+    for (int i : v.triangles[t]) { sum[i] += v.von_mises[t]; ++n[i]; }
+  std::vector<double> mean(sum.size());
+  for (std::size_t i = 0; i < sum.size(); ++i) mean[i] = n[i] ? sum[i] / n[i] : 0.0;
+  const auto top = std::max_element(mean.begin(), mean.end());
+  ASSERT_GT(*top, 0.0);
+  ConversionOptions opt;
+  opt.mesh_colour = ConversionOptions::MeshColour::VonMises;
+  const visualization_msgs::Marker m = ibmfem_ros::meshMarker(*sim_, 0, opt);
+  ASSERT_EQ(m.colors.size(), 3 * v.triangles.size());
+  const visualization_msgs::Marker byDisp = ibmfem_ros::meshMarker(*sim_, 0, ConversionOptions{});
+  int differ = 0;
+  for (std::size_t t = 0; t < v.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int i = v.triangles[t][k];
+      const auto& c = m.colors[3 * t + k];
+      // red exactly where the averaged stress is largest; in the lowest quarter of the scale -> blue to cyan
+      EXPECT_EQ(isColour(c, 1, 0, 0), mean[i] == *top) << "node " << i;
+      if (mean[i] < 0.2 * *top) { EXPECT_FLOAT_EQ(c.b, 1.0f); EXPECT_FLOAT_EQ(c.r, 0.0f); }
+      differ += !isColour(c, byDisp.colors[3 * t + k].r, byDisp.colors[3 * t + k].g, byDisp.colors[3 * t + k].b);
+    }
+  EXPECT_GT(differ, static_cast<int>(v.triangles.size()));  // a different field, not the displacement again
+}
+
+TEST_F(ElasticConversions, SolidStateAndTrackedDisplacements) {
+  const ibmfem::SolidView v = sim_->solidView(0);
+  const ibmfem::SolidState s = ibmfem_ros::solidStateMsg(*sim_, 0, ConversionOptions{});
+  EXPECT_TRUE(s.elastic);
+  ASSERT_EQ(s.x.size(), v.positions.size());
+  ASSERT_EQ(s.dx.size(), s.x.size());
+  ASSERT_EQ(s.vy.size(), s.x.size());
+  ASSERT_EQ(s.triangles.size(), 3 * v.triangles.size());
+  ASSERT_EQ(s.von_mises.size(), v.triangles.size());
+  double dmax = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    EXPECT_DOUBLE_EQ(s.x[i] - s.dx[i], v.rest_positions[i].x());
+    EXPECT_DOUBLE_EQ(s.y[i] - s.dy[i], v.rest_positions[i].y());
+    dmax = std::max(dmax, std::hypot(s.dx[i], s.dy[i]));
+    vmax = std::max(vmax, std::hypot(s.vx[i], s.vy[i]));
+  }
+  EXPECT_GT(dmax, 1e-4);
+  EXPECT_GT(vmax, 0.0);
+  const ibmfem::Coefficients c = ibmfem_ros::coefficientsMsg(*sim_, 0, ConversionOptions{});
+  ASSERT_EQ(c.tracked_dy.size(), v.tracked_displacements.size());
+  ASSERT_GE(c.tracked_dy.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.tracked_dx[0], v.tracked_displacements[0].x());
+  EXPECT_DOUBLE_EQ(c.tracked_dy[0], v.tracked_displacements[0].y());
+  EXPECT_NE(c.tracked_dy[0], 0.0);
+}
+
+}  // namespace
