@@ -116,10 +116,15 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # ROS tests (rostest; each starts its own master): topics and rates, live reconfiguration, recording
-# and analysis, SIGINT/SIGTERM closing the bag, an rviz screenshot under Xvfb.
+# and analysis, SIGINT/SIGTERM closing the bag, an rviz screenshot under Xvfb; the elastic airfoil
+# (mesh, solid_state, live E and damping, bag analysis) and its rviz screenshot.
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  foreach(t topics reconfigure record signals screenshot)
+  foreach(t topics reconfigure record signals screenshot elastic screenshot_elastic)
     add_rostest(test/ros/${t}.test DEPENDENCIES ibmfem_node ibmfem_run)
   endforeach()
+  # Conversions of an elastic body's state into msgs (no master needed).
+  catkin_add_gtest(test_ros_conversions test/ros/test_conversions.cpp)
+  target_link_libraries(test_ros_conversions ibmfem_ros gtest_main)
+  target_compile_definitions(test_ros_conversions PRIVATE IBMFEM_SCENES="${PROJECT_SOURCE_DIR}/config/scenes")
 endif()
