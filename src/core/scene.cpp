@@ -129,6 +129,17 @@ Scene parseRoot(YamlMap root, const std::string& origin) {
       s.initial.wavelength = i.number("wavelength", 0.0);
       if (s.initial.wavelength < 0) throw SceneError(i.keyPath("wavelength"), "must be >= 0");
     }
+    if (i.has("kick")) {
+      YamlMap k = i.map("kick");
+      const auto box = k.numbers("box", 4);
+      if (!(box[2] > box[0]) || !(box[3] > box[1]))
+        throw SceneError(k.keyPath("box"), "expected [x0, y0, x1, y1] with x1 > x0 and y1 > y0");
+      const auto v = k.numbers("velocity", 2);
+      s.initial.has_kick = true;
+      s.initial.kick_box = {box[0], box[1], box[2], box[3]};
+      s.initial.kick_velocity = Vec2(v[0], v[1]);
+      k.rejectUnknownKeys();
+    }
     i.rejectUnknownKeys();
   }
   if (root.has("solver")) {
@@ -225,6 +236,11 @@ std::string Scene::toYaml() const {
   if (initial.type == InitialParams::Type::TaylorGreen)
     e << YAML::Key << "amplitude" << YAML::Value << initial.velocity.x() << YAML::Key << "wavelength" << YAML::Value
       << initial.wavelength;
+  if (initial.has_kick)
+    e << YAML::Key << "kick" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "box" << YAML::Value
+      << YAML::Flow << std::vector<double>(initial.kick_box.begin(), initial.kick_box.end()) << YAML::Key
+      << "velocity" << YAML::Value << YAML::Flow << std::vector<double>{initial.kick_velocity.x(), initial.kick_velocity.y()}
+      << YAML::EndMap;
   e << YAML::EndMap;
   e << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "poisson" << YAML::Value
     << (fluid.poisson == PoissonMethod::Fft ? "fft" : "cholmod") << YAML::Key << "threads" << YAML::Value

@@ -40,6 +40,9 @@ void applyInitialCondition(const InitialParams& ic, FluidSolver& fluid) {
             break;
           }
         }
+        if (ic.has_kick && x.x() > ic.kick_box[0] && x.x() < ic.kick_box[2] && x.y() > ic.kick_box[1] &&
+            x.y() < ic.kick_box[3])
+          v += ic.kick_velocity[a];  // transverse kick that starts shedding (docs/scenes.md)
         fluid.velocity()[a](i, j) = v;
       }
   fluid.applyBoundaryConditions();

@@ -46,7 +46,7 @@ SnapshotWriter::SnapshotWriter(const std::string& directory, const Simulation& s
   const Grid& g = sim.fluid().grid();
   std::fprintf(index_, "# raw .f32: little-endian float32, nx*ny values, x fastest, row 0 at y0; nx=%d ny=%d x0=%g y0=%g dx=%g dy=%g\n",
                g.nx, g.ny, g.x0, g.y0, g.dx, g.dy);
-  std::fprintf(index_, "time [s],step,vorticity_png,vorticity_raw,pressure_raw,cp_csv\n");
+  std::fprintf(index_, "time [s],step,vorticity_png,vorticity_raw,pressure_raw,u_raw,v_raw,cp_csv\n");
   std::fflush(index_);
 }
 
@@ -66,6 +66,15 @@ std::string SnapshotWriter::write(const Simulation& sim, double scale) {
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) p[static_cast<std::size_t>(j) * g.nx + i] = sim.fluid().pressure()(i, j);
   writeRawField(base.string() + "_pressure.f32", p);
+  // Velocity at the cell centres (mean of the two faces of each cell), for wake profiles such as the
+  // recirculation length behind a cylinder (scripts/forces.py wake).
+  for (int a = 0; a < 2; ++a) {
+    const Field& u = sim.fluid().velocity()[a];
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i)
+        p[static_cast<std::size_t>(j) * g.nx + i] = 0.5 * (u(i, j) + (a == 0 ? u(i + 1, j) : u(i, j + 1)));
+    writeRawField(base.string() + (a == 0 ? "_u.f32" : "_v.f32"), p);
+  }
   std::string cp_files;
   for (std::size_t b = 0; b < sim.bodies().size(); ++b) {
     const std::string cp = base.string() + "_cp_" + sim.bodies()[b].name() + ".csv";
@@ -79,8 +88,8 @@ std::string SnapshotWriter::write(const Simulation& sim, double scale) {
     cp_files += (cp_files.empty() ? "" : ";") + std::filesystem::path(cp).filename().string();
   }
   const std::string rel = std::string(stem);
-  std::fprintf(index_, "%.6f,%ld,%s_vorticity.png,%s_vorticity.f32,%s_pressure.f32,%s\n", sim.time(), sim.stepCount(),
-               rel.c_str(), rel.c_str(), rel.c_str(), cp_files.c_str());
+  std::fprintf(index_, "%.6f,%ld,%s_vorticity.png,%s_vorticity.f32,%s_pressure.f32,%s_u.f32,%s_v.f32,%s\n", sim.time(),
+               sim.stepCount(), rel.c_str(), rel.c_str(), rel.c_str(), rel.c_str(), rel.c_str(), cp_files.c_str());
   std::fflush(index_);
   ++count_;
   return png;

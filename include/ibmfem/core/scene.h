@@ -2,8 +2,8 @@
 // A scene: everything a run needs, parsed once from YAML into typed, validated structs
 // (docs/scenes.md lists every key with its unit and default). The solver never reads YAML.
 
+#include <array>
 #include <string>
-
 #include <vector>
 
 #include "ibmfem/core/body.h"
@@ -26,6 +26,12 @@ struct InitialParams {
   enum class Type { Rest, Uniform, TaylorGreen } type = Type::Rest;
   Vec2 velocity{0, 0};  ///< uniform: the velocity [m/s]; taylor_green: (amplitude, unused) [m/s]
   double wavelength = 0;  ///< taylor_green: period in x and y [m]; 0 = the domain size
+  /// Optional transverse kick to start vortex shedding: inside the box [x0, y0, x1, y1] [m] the
+  /// velocity `kick_velocity` [m/s] is added to the initial field (the first projection makes it
+  /// divergence-free). has_kick = false: none.
+  bool has_kick = false;
+  std::array<double, 4> kick_box{0, 0, 0, 0};
+  Vec2 kick_velocity{0, 0};
 };
 
 struct OutputParams {

@@ -1,7 +1,7 @@
 #pragma once
 // Field snapshots of a run: vorticity as a PNG (fixed symmetric colour scale, bodies in grey, colour
-// bar) and as raw float32; pressure as raw float32; Cp(x/c) per body as CSV. An index file
-// snapshots.csv lists every snapshot with the layout of its raw files:
+// bar) and as raw float32; pressure [Pa] and the cell-centred velocity components u, v [m/s] (`_u.f32`,
+// `_v.f32`) as raw float32; Cp(x/c) per body as CSV. An index file snapshots.csv lists every snapshot with the layout of its raw files:
 //   raw .f32 files: little-endian float32, nx*ny values, x fastest, row 0 at y0 (cell centres
 //   x0 + (i + 1/2) dx, y0 + (j + 1/2) dy).
 #include <cstdio>

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Runs the immersed-boundary validation cases of docs/validation.md one after the other (single thread)
+# and reduces them with scripts/forces.py. Usage: run_validation.sh OUT_DIR [CASE...]
+# Cases: re40_10 re40_20 re40_30 re100_10 re100_20 re100_30 margin (Re 40 coarse, small-domain margins)
+#        naca_fsi (the §4.1 domain: 0 deg and -5 deg, global / small / no correction)
+#        naca_val (the §3.1.1 domain, the same six variants)
+# The cylinder resolutions are made from the shipped 20-cells-per-D scenes by changing grid.cells.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="${1:?usage: run_validation.sh OUT_DIR [CASE...]}"; shift
+run="${IBMFEM_RUN:-${IBMFEM_WS:-$here/ws}/devel/lib/ibmfem/ibmfem_run}"
+scenes="$here/config/scenes"
+mkdir -p "$out/scenes"
+# one SCENE_FILE NAME [END]: runs it into $out/NAME, wall time into $out/NAME/wall.txt
+one() {
+  local scene="$1" name="$2" end="${3:-}"
+  local t0; t0=$(date +%s.%N)
+  "$run" "$scene" --out "$out/$name" --threads 1 --quiet ${end:+--end "$end"} > "$out/$name.log" 2>&1 || true
+  echo "$(date +%s.%N) - $t0" | bc > "$out/$name.wall" && cp "$out/$name.wall" "$out/$name/wall.txt"
+  tail -3 "$out/$name.log"
+}
+# cyl RE CELLS_PER_D END [IB]: the cylinder scene at another resolution (and optionally another ib map)
+cyl() {
+  local re="$1" n="$2" end="$3" ib="${4:-}" tag="${5:-}"
+  local name="cyl_re${re}_${n}${tag}" f="$out/scenes/cyl_re${re}_${n}${tag}.yaml"
+  sed -e "s/cells: \[600, 400\]/cells: [$((30 * n)), $((20 * n))]/" -e "s/^name: .*/name: $name/" \
+    "$scenes/cylinder_re${re}.yaml" > "$f"
+  [[ -n "$ib" ]] && echo "ib: $ib" >> "$f"
+  one "$f" "$name" "$end"
+}
+cases=("$@"); [[ ${#cases[@]} -eq 0 ]] && cases=(re40_10 re40_20 re100_10 re100_20 naca_fsi naca_val re40_30 re100_30 margin)
+for c in "${cases[@]}"; do
+  case "$c" in
+    re40_*) cyl 40 "${c#re40_}" 60 ;;
+    re100_30) cyl 100 30 100 ;;
+    re100_*) cyl 100 "${c#re100_}" 150 ;;
+    margin)
+      cyl 40 10 30 "{correction: false}" _nocorr
+      cyl 40 10 30 "{correction: true, domain: global}" _global
+      for m in 6 20 40 80; do cyl 40 10 30 "{correction: true, domain: small, margin: $m}" "_small$m"; done ;;
+    naca_fsi)
+      for s in naca0012_re500_a0 naca0012_re500_m5_rigid naca0012_re500_m5_rigid_small naca0012_re500_m5_rigid_nocorr; do
+        one "$scenes/$s.yaml" "$s" 30; done
+      for v in small nocorr; do
+        ib="{correction: true, domain: small, margin: 6}"; [[ $v == nocorr ]] && ib="{correction: false}"
+        sed -e "s/^name: .*/name: naca0012_re500_a0_$v/" -e "s/^ib: .*/ib: $ib/" "$scenes/naca0012_re500_a0.yaml" \
+          > "$out/scenes/naca0012_re500_a0_$v.yaml"
+        one "$out/scenes/naca0012_re500_a0_$v.yaml" "naca0012_re500_a0_$v" 30
+      done ;;
+    naca_val)
+      for a in 0 m5; do for v in "" _small _nocorr; do
+        one "$scenes/naca0012_validation_$a$v.yaml" "naca0012_validation_$a$v" 20; done; done ;;
+    *) echo "unknown case $c" >&2; exit 2 ;;
+  esac
+done
