@@ -1,0 +1,97 @@
+// Immersed-boundary surface loads without flow: a body at rest in fluid at rest feels nothing, a
+// uniform pressure exerts no net force, a hydrostatic pressure gives Archimedes' buoyancy (converging
+// at first order with the nearest-fluid-cell retrieval, §2.4.2), and a heaving cylinder in fluid at
+// rest feels an added-mass force opposing its acceleration.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ib_test_utils.h"
+
+using namespace ibmfem;
+
+namespace {
+
+// A closed box (walls), fluid at rest, one circle of radius r at the centre; n cells per diameter.
+std::string restScene(int cells_per_d, const std::string& motion = "") {
+  const int n = 8 * cells_per_d;
+  const double dt = 0.01 * std::min(1.0, 256.0 / (cells_per_d * cells_per_d));  // viscous limit
+  return "domain: {size: [8.0, 8.0], origin: [-4.0, -4.0]}\ngrid: {cells: [" + std::to_string(n) + ", " +
+         std::to_string(n) + "]}\ntime: {dt: " + std::to_string(dt) + ", end: 1.0}\nfluid: {rho: 1.0, nu: 0.01}\n"
+         "boundary:\n  left: {type: periodic}\n  right: {type: periodic}\n  bottom: {type: no_slip_wall}\n"
+         "  top: {type: no_slip_wall}\nsolver: {threads: 1}\n"
+         "bodies:\n  - name: c\n    shape: {type: circle, center: [0.0, 0.0], radius: 0.5, points: 160}\n" + motion;
+}
+
+}  // namespace
+
+TEST(IbForces, BodyAtRestInFluidAtRestFeelsNoForce) {
+  for (const char* domain : {"global", "small"}) {
+    Simulation sim(parseScene(restScene(10) + "ib: {domain: " + domain + "}\n"));
+    for (int k = 0; k < 20; ++k) sim.step();
+    const Vec2 f = sim.forces()[0].total();
+    EXPECT_LT(f.norm(), 1e-12) << domain;
+    EXPECT_LT(std::abs(sim.forces()[0].moment), 1e-12) << domain;
+  }
+}
+
+TEST(IbForces, UniformPressureExertsNoNetForce) {
+  Simulation sim(parseScene(restScene(10)));
+  Field& p = sim.fluid().pressure();
+  p.fill(123.0);
+  RetrievalParams rp;
+  rp.reference_point = Vec2(-3.95, -3.95);
+  p(0, 0) = 0.0;  // the reference cell: every node then sees a gauge pressure of 123 Pa
+  const SurfaceLoads l = retrieveLoads(sim.fluid(), sim.bodies()[0].surface(), sim.immersedBoundary()->centreFraction(), rp);
+  for (double v : l.pressure) EXPECT_DOUBLE_EQ(v, 123.0);
+  const BodyForces f = integrateForces(sim.bodies()[0].surface(), l, Vec2(0, 0));
+  EXPECT_LT(f.pressure.norm(), 1e-11);
+  EXPECT_LT(std::abs(f.moment), 1e-11);
+}
+
+TEST(IbForces, HydrostaticPressureGivesBuoyancyConvergingAtFirstOrder) {
+  // p = -rho g y: the force on the body is rho g A upwards (Archimedes), A = pi r^2.
+  const double g = 9.81, area = M_PI * 0.25;
+  std::vector<double> err;
+  for (int n : {10, 20, 40}) {
+    Simulation sim(parseScene(restScene(n)));
+    const Grid& gr = sim.fluid().grid();
+    Field& p = sim.fluid().pressure();
+    for (int j = 0; j < gr.ny; ++j)
+      for (int i = 0; i < gr.nx; ++i) p(i, j) = -g * gr.center(i, j).y();
+    RetrievalParams rp;  // p_ref = 0 at the centre line, far left
+    rp.reference_point = Vec2(-3.99, 0.5 * gr.dy);
+    p(0, gr.ny / 2) = 0.0;
+    const SurfaceLoads l = retrieveLoads(sim.fluid(), sim.bodies()[0].surface(), sim.immersedBoundary()->centreFraction(), rp);
+    const BodyForces f = integrateForces(sim.bodies()[0].surface(), l, Vec2(0, 0));
+    // Mirror nodes are not exact mirrors in floating point, so ties of the nearest-cell search may
+    // break differently on the two sides: a small sideways force of the retrieval's order.
+    EXPECT_LT(std::abs(f.pressure.x()), 1e-2 * f.pressure.y());
+    err.push_back(std::abs(f.pressure.y() / (g * area) - 1.0));
+    std::printf("  %d cells/D: buoyancy / (rho g A) = %.4f\n", n, f.pressure.y() / (g * area));
+  }
+  EXPECT_LT(err[2], 0.1);
+  EXPECT_GT(err[0] / err[2], 2.5);  // first order: the error falls with dx
+}
+
+TEST(IbForces, HeavingCylinderFeelsAddedMassOpposingItsAcceleration) {
+  // y(t) = A sin(w t) in fluid at rest: F_y ~ -m_a a + c v with m_a = rho pi r^2 (potential flow,
+  // unbounded). Fit over the second period and check the sign and size of m_a.
+  const double amp = 0.1, freq = 0.5, w = 2 * M_PI * freq;
+  Simulation sim(parseScene(restScene(16, "    motion: {type: heave, amplitude: 0.1, frequency: 0.5}\n")));
+  double saa = 0, sav = 0, svv = 0, sfa = 0, sfv = 0;
+  while (sim.time() < 4.0 - 1e-9) {
+    sim.step();
+    const double t = sim.time();
+    if (t < 2.0) continue;
+    const double a = -amp * w * w * std::sin(w * t), v = amp * w * std::cos(w * t), f = sim.forces()[0].total().y();
+    saa += a * a; sav += a * v; svv += v * v; sfa += f * a; sfv += f * v;
+  }
+  const double det = saa * svv - sav * sav;
+  const double ca = (sfa * svv - sfv * sav) / det;  // F = ca a + cv v
+  const double ma = -ca / (M_PI * 0.25);
+  std::printf("  added mass / (rho pi r^2) = %.3f\n", ma);
+  EXPECT_GT(ma, 0.7);
+  EXPECT_LT(ma, 1.6);
+}

@@ -1,0 +1,61 @@
+// The `initial.kick` scene option (a transverse velocity added in a box, to start vortex shedding):
+// parsing, validation messages, echo, and the field it makes.
+#include <gtest/gtest.h>
+
+#include "ibmfem/core/scene.h"
+#include "ibmfem/core/simulation.h"
+#include "ibmfem/core/yaml_reader.h"
+
+using namespace ibmfem;
+
+namespace {
+const std::string kBase = R"(
+domain: {size: [4.0, 2.0], origin: [-1.0, -1.0]}
+grid: {cells: [40, 20]}
+time: {dt: 0.01, end: 0.1}
+fluid: {rho: 1.0, nu: 0.01}
+boundary:
+  left: {type: inflow, velocity: 1.0}
+  right: {type: convective_outflow}
+  bottom: {type: free_slip_wall}
+  top: {type: free_slip_wall}
+)";
+
+void expectRejected(const std::string& initial, const std::string& key, const std::string& why) {
+  try {
+    parseScene(kBase + initial);
+    ADD_FAILURE() << "accepted: " << initial;
+  } catch (const SceneError& e) {
+    EXPECT_EQ(e.key(), key) << e.what();
+    EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+  }
+}
+}  // namespace
+
+TEST(IbInitial, KickParsesEchoesAndAddsVelocityInItsBoxOnly) {
+  const Scene s = parseScene(kBase + "initial: {type: uniform, velocity: [1.0, 0.0], kick: {box: [0.6, 0.0, 2.6, 0.8], velocity: [0.0, 0.5]}}\n");
+  ASSERT_TRUE(s.initial.has_kick);
+  EXPECT_DOUBLE_EQ(s.initial.kick_box[2], 2.6);
+  EXPECT_DOUBLE_EQ(s.initial.kick_velocity.y(), 0.5);
+  EXPECT_EQ(parseScene(s.toYaml()).toYaml(), s.toYaml());
+  FluidSolver f(s.grid, s.fluid);
+  applyInitialCondition(s.initial, f);
+  const Grid& g = s.grid;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 1; i < g.nx; ++i) {
+      const Vec2 x = g.position(i, j, Location::FaceY);
+      const bool in = x.x() > 0.6 && x.x() < 2.6 && x.y() > 0.0 && x.y() < 0.8;
+      EXPECT_DOUBLE_EQ(f.velocity()[1](i, j), in ? 0.5 : 0.0) << i << "," << j;
+      EXPECT_DOUBLE_EQ(f.velocity()[0](i, j), 1.0);
+    }
+}
+
+TEST(IbInitial, BadKickIsRejected) {
+  expectRejected("initial: {type: uniform, velocity: [1, 0], kick: {box: [1, 0, 0, 1], velocity: [0, 1]}}\n",
+                 "initial.kick.box", "x1 > x0");
+  expectRejected("initial: {type: uniform, velocity: [1, 0], kick: {box: [0, 0, 1], velocity: [0, 1]}}\n",
+                 "initial.kick.box", "4 numbers");
+  expectRejected("initial: {type: uniform, velocity: [1, 0], kick: {box: [0, 0, 1, 1]}}\n", "initial.kick.velocity", "");
+  expectRejected("initial: {type: uniform, velocity: [1, 0], kick: {box: [0, 0, 1, 1], velocity: [0, 1], size: 2}}\n",
+                 "initial.kick.size", "");
+}
