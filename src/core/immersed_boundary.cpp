@@ -31,7 +31,22 @@ void ImmersedBoundary::accumulate(const SolidFraction& f, int a) {
   }
 }
 
+bool ImmersedBoundary::sameSurfaces(const std::vector<BodySurface>& bodies) const {
+  if (digitize_count_ == 0 || bodies.size() != last_x_.size()) return false;
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (bodies[b].surface->x != last_x_[b] || bodies[b].surface->v != last_v_[b]) return false;
+  return true;
+}
+
 void ImmersedBoundary::digitize(const std::vector<BodySurface>& bodies) {
+  if (sameSurfaces(bodies)) return;  // fixed bodies: alpha and v_p are those of the last call
+  ++digitize_count_;
+  last_x_.clear();
+  last_v_.clear();
+  for (const BodySurface& b : bodies) {
+    last_x_.push_back(b.surface->x);
+    last_v_.push_back(b.surface->v);
+  }
   for (int k : centre_touched_) alpha_centre_[k] = 0.0;
   centre_touched_.clear();
   for (FaceSet& s : faces_) s.index.clear();

@@ -95,3 +95,12 @@ TEST(IbForces, HeavingCylinderFeelsAddedMassOpposingItsAcceleration) {
   EXPECT_GT(ma, 0.7);
   EXPECT_LT(ma, 1.6);
 }
+
+TEST(IbForces, FixedBodyIsDigitizedOnceMovingBodyEveryStep) {
+  Simulation fixed(parseScene(restScene(10)));
+  for (int k = 0; k < 5; ++k) fixed.step();
+  EXPECT_EQ(fixed.immersedBoundary()->digitizeCount(), 1);
+  Simulation heave(parseScene(restScene(10, "    motion: {type: heave, amplitude: 0.1, frequency: 0.5}\n")));
+  for (int k = 0; k < 5; ++k) heave.step();
+  EXPECT_EQ(heave.immersedBoundary()->digitizeCount(), 6);
+}

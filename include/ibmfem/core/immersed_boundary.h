@@ -47,7 +47,12 @@ class ImmersedBoundary {
   IbParams& params() { return params_; }
 
   /// eq. 2.14-2.16 for every body, combined as alpha = min(1, sum), v_p the alpha-weighted mean.
+  /// When every surface has the same node positions and velocities as in the last call (fixed bodies)
+  /// the previous result is kept: the velocity field of a body is assumed to be determined by its node
+  /// positions and velocities (true for rigid motions and for interpolated node velocities).
   void digitize(const std::vector<BodySurface>& bodies);
+  /// Calls of digitize() that recomputed alpha (the others found the surfaces unchanged).
+  long digitizeCount() const { return digitize_count_; }
   /// eq. 2.20 on every face with alpha > 0.
   void average(FluidSolver& fluid) const;
   /// eq. 2.21-2.23 on the small domain (no-op when the correction is switched off).
@@ -62,6 +67,7 @@ class ImmersedBoundary {
 
  private:
   void accumulate(const SolidFraction& f, int component);
+  bool sameSurfaces(const std::vector<BodySurface>& bodies) const;
   void correctSmall(FluidSolver& fluid, double dt);
   void correctGlobal(FluidSolver& fluid, double dt);
 
@@ -83,6 +89,9 @@ class ImmersedBoundary {
   Field phi_;
   std::vector<double> rhs_, sol_;
   std::map<std::pair<int, int>, std::unique_ptr<PoissonSolver>> solvers_;
+  // The surfaces of the last digitize() (positions, velocities), to skip it for unchanged bodies.
+  std::vector<std::vector<Vec2>> last_x_, last_v_;
+  long digitize_count_ = 0;
 };
 
 }  // namespace ibmfem
