@@ -123,7 +123,12 @@ IndexBox bodyCellBox(const SurfacePolygon& poly, const Grid& g, int margin_cells
     lo = lo.cwiseMin(p);
     hi = hi.cwiseMax(p);
   }
-  const auto clo = g.cellOf(lo), chi = g.cellOf(hi);
+  // The low corner's cell, and on the high side the cell whose upper face is the first at or above
+  // the extreme point: a point on a face then counts to the cell on the body's side at both ends, so a
+  // mirror-symmetric body gets a mirror-symmetric box (and the small-domain correction no lift).
+  const auto clo = g.cellOf(lo);
+  const std::array<int, 2> chi{static_cast<int>(std::ceil((hi.x() - g.x0) / g.dx)) - 1,
+                               static_cast<int>(std::ceil((hi.y() - g.y0) / g.dy)) - 1};
   b.i0 = std::max(0, clo[0] - margin_cells);
   b.j0 = std::max(0, clo[1] - margin_cells);
   b.i1 = std::min(g.nx - 1, chi[0] + margin_cells);

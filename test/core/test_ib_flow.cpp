@@ -93,18 +93,20 @@ TEST(IbFlow, SymmetricNaca0012AtZeroIncidenceHasNoLift) {
 }
 
 TEST(IbFlow, CoarseCylinderRe40DragInBandAndSmallDomainOvershoots) {
-  double cd[2];
+  double cd[2] = {0, 0}, cl[2] = {0, 0};
   int m = 0;
   for (const char* d : {"global", "small"}) {
     Simulation sim(coarseCylinder(d));
     test::runRecording(sim, 10.0, 1.0);
-    cd[m++] = sim.coefficientsOf(0).cd;
+    cd[m] = sim.coefficientsOf(0).cd;
+    cl[m] = sim.coefficientsOf(0).cl;
     // Symmetric wake before any shedding; what is left comes from ties in the nearest-cell search
     // (mirror nodes are not exact mirrors in floating point) and, for the small domain, from its
-    // cell box (docs/validation.md).
-    EXPECT_LT(std::abs(sim.coefficientsOf(0).cl), m == 1 ? 5e-3 : 0.1) << d;
+    // cell box, which is mirror-symmetric only up to round-off (docs/validation.md).
+    EXPECT_LT(std::abs(cl[m]), 5e-3) << d;
+    ++m;
   }
-  std::printf("  10 cells/D, t = 10: Cd global %.4f, small (margin 6) %.4f\n", cd[0], cd[1]);
+  std::printf("  10 cells/D, t = 10: Cd global %.4f, small (margin 6) %.4f; Cl %.2e, %.2e\n", cd[0], cd[1], cl[0], cl[1]);
   EXPECT_GT(cd[0], 1.40);
   EXPECT_LT(cd[0], 1.70);
   EXPECT_GT(cd[1], cd[0] + 0.3);  // the confined phi of the small domain (docs/validation.md)
