@@ -5,7 +5,8 @@
       Force statistics over a time window of RUN/timeseries.csv (RUN: a run folder or the csv):
       mean, amplitude = (max - min)/2 of Cd and Cl, and the Cl frequency from the peak of a
       Hann-windowed FFT of the signal minus its mean, refined by parabolic interpolation of the log
-      magnitude; St = f D / U. The window defaults to the second half of the run.
+      magnitude; St = f D / U. The window defaults to the second half of the run. A signal whose
+      Cl amplitude is below 1e-3 (times max(1, |mean Cl|)) is reported as steady, without frequency.
   forces.py wake RUN [--snapshot T] [--center X Y] [--diameter D]
       Recirculation length L/D behind a cylinder from the cell-centred u of a snapshot (last by
       default): the first x > centre + D/2 on the centre line y = Y where u changes sign from
@@ -73,9 +74,11 @@ def stats(ts, body, window, length, speed):
         out[q + "_mean"] = float(np.mean(y))
         out[q + "_amp"] = float(0.5 * (y.max() - y.min()))
     f = dominant_frequency(t[m], column(ts, body, "cl")[m])
-    out["cl_frequency"] = f
-    out["st"] = f * length / speed
-    out["cd_frequency"] = dominant_frequency(t[m], column(ts, body, "cd")[m])
+    steady = out["cl_amp"] < 1e-3 * max(1.0, abs(out["cl_mean"]))
+    out["steady"] = bool(steady)  # no oscillation worth a frequency: f and St are then None
+    out["cl_frequency"] = None if steady else f
+    out["st"] = None if steady else f * length / speed
+    out["cd_frequency"] = None if steady else dominant_frequency(t[m], column(ts, body, "cd")[m])
     return out
 
 
@@ -139,8 +142,11 @@ def main():
             print(json.dumps(r))
         else:
             print("window [%.2f, %.2f] s, %d samples" % (r["window"][0], r["window"][1], r["samples"]))
-            print("Cd mean %.4f  amp %.4f | Cl mean %.4f  amp %.4f | f(Cl) %.4f Hz  St %.4f | f(Cd) %.4f Hz" % (
-                r["cd_mean"], r["cd_amp"], r["cl_mean"], r["cl_amp"], r["cl_frequency"], r["st"], r["cd_frequency"]))
+            line = "Cd mean %.4f  amp %.4f | Cl mean %.4f  amp %.4f" % (r["cd_mean"], r["cd_amp"], r["cl_mean"], r["cl_amp"])
+            if r["steady"]:
+                print(line + " | steady (Cl amplitude < 1e-3): no frequency")
+            else:
+                print(line + " | f(Cl) %.4f Hz  St %.4f | f(Cd) %.4f Hz" % (r["cl_frequency"], r["st"], r["cd_frequency"]))
     else:
         t, x, u = centreline_u(a.run, a.snapshot, a.center[1])
         L = recirculation_length(x, u, a.center[0] + 0.5 * a.diameter)
