@@ -3,7 +3,7 @@
 
   forces.py stats RUN [--body NAME] [--window T0 T1] [--length D] [--speed U] [--json]
       Force statistics over a time window of RUN/timeseries.csv (RUN: a run folder or the csv):
-      mean, amplitude = (max - min)/2 of Cd and Cl, and the Cl frequency from the peak of a
+      time-weighted mean, amplitude = (max - min)/2 of Cd and Cl, and the Cl frequency from the peak of a
       Hann-windowed FFT of the signal minus its mean, refined by parabolic interpolation of the log
       magnitude; St = f D / U. The window defaults to the second half of the run. A signal whose
       Cl amplitude is below 1e-3 (times max(1, |mean Cl|)) is reported as steady, without frequency.
@@ -70,8 +70,8 @@ def stats(ts, body, window, length, speed):
     m = (t >= t0) & (t <= t1)
     out = {"window": [float(t[m][0]), float(t[m][-1])], "samples": int(m.sum())}
     for q in ("cd", "cl"):
-        y = column(ts, body, q)[m]
-        out[q + "_mean"] = float(np.mean(y))
+        y, tq = column(ts, body, q)[m], t[m]
+        out[q + "_mean"] = float(np.sum(0.5 * (y[1:] + y[:-1]) * np.diff(tq)) / (tq[-1] - tq[0]))  # time-weighted
         out[q + "_amp"] = float(0.5 * (y.max() - y.min()))
     f = dominant_frequency(t[m], column(ts, body, "cl")[m])
     steady = out["cl_amp"] < 1e-3 * max(1.0, abs(out["cl_mean"]))

@@ -65,10 +65,12 @@ inline SignalStats signalStats(const std::vector<double>& t, const std::vector<d
     const double f = std::clamp((tt - tw[j]) / (tw[j + 1] - tw[j]), 0.0, 1.0);
     u.push_back(yw[j] + f * (yw[j + 1] - yw[j]));
   }
+  // Time-weighted (trapezoidal) mean and half range of the samples themselves; the uniform resampling
+  // only feeds the spectrum.
   double sum = 0;
-  for (double v : u) sum += v;
-  s.mean = sum / u.size();
-  s.amplitude = 0.5 * (*std::max_element(u.begin(), u.end()) - *std::min_element(u.begin(), u.end()));
+  for (std::size_t k = 1; k < tw.size(); ++k) sum += 0.5 * (yw[k] + yw[k - 1]) * (tw[k] - tw[k - 1]);
+  s.mean = sum / (tw.back() - tw.front());
+  s.amplitude = 0.5 * (*std::max_element(yw.begin(), yw.end()) - *std::min_element(yw.begin(), yw.end()));
   s.frequency = dominantFrequency(u, dt);
   return s;
 }
