@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Speed/accuracy chart of the Re = 100 cylinder: ibmfem runs against the peer OpenFOAM/Gerris runs.
 
-  plot_speed_accuracy.py --out FIG.png --peers PEERS/results.csv [--window T0 T1] RUN[:LABEL] ...
+  plot_speed_accuracy.py --out FIG.png --peers PEERS/results.csv [--window T0 T1] RUN[:LABEL[:T0:T1]] ...
 
 Each RUN is an ibmfem_run output folder with wall.txt (seconds, written by scripts/run_validation.sh);
 its mean Cd, Cl amplitude and St come from scripts/forces.py over the window (default [100, 150]).
@@ -39,8 +39,10 @@ def main():
             s.append((float(r["wall_s"]), {k: float(r[k]) for k in BANDS}, r["resolution_label"].split("(")[0]))
     ours = series.setdefault("ibmfem (IBM, 1 thread)", [])
     for spec in a.runs:
-        run, _, label = spec.partition(":")
-        st = forces.stats(forces.read_timeseries(run), "cylinder", a.window, 1.0, 1.0)
+        parts = spec.split(":")
+        run, label = parts[0], parts[1] if len(parts) > 1 else ""
+        window = [float(parts[2]), float(parts[3])] if len(parts) > 3 else a.window
+        st = forces.stats(forces.read_timeseries(run), "cylinder", window, 1.0, 1.0)
         wall = float(open(os.path.join(run, "wall.txt")).read())
         ours.append((wall, {"cd_mean": st["cd_mean"], "cl_amp": st["cl_amp"], "st": st["st"]},
                      label or os.path.basename(os.path.normpath(run))))
