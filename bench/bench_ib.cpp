@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -29,17 +30,24 @@ double seconds(Clock::time_point a) { return std::chrono::duration<double>(Clock
 
 constexpr int kRuns = 5, kWarmup = 300;
 
-/// Median wall time of one Simulation::step() [s].
-double stepTime(const Scene& scene, int steps) {
-  Simulation sim(scene);
-  for (int s = 0; s < kWarmup; ++s) sim.step();
-  std::vector<double> t;
-  for (int r = 0; r < kRuns; ++r) {
-    const auto a = Clock::now();
-    for (int s = 0; s < steps; ++s) sim.step();
-    t.push_back(seconds(a) / steps);
+/// Median wall time of one Simulation::step() [s] for each scene. The scenes take turns run by run, so
+/// that a load from other jobs on the machine hits them alike.
+std::vector<double> stepTimes(const std::vector<Scene>& scenes, int steps) {
+  std::vector<std::unique_ptr<Simulation>> sims;
+  for (const Scene& s : scenes) {
+    sims.push_back(std::make_unique<Simulation>(s));
+    for (int k = 0; k < kWarmup; ++k) sims.back()->step();
   }
-  return median(t);
+  std::vector<std::vector<double>> t(scenes.size());
+  for (int r = 0; r < kRuns; ++r)
+    for (std::size_t c = 0; c < sims.size(); ++c) {
+      const auto a = Clock::now();
+      for (int k = 0; k < steps; ++k) sims[c]->step();
+      t[c].push_back(seconds(a) / steps);
+    }
+  std::vector<double> m;
+  for (const auto& v : t) m.push_back(median(v));
+  return m;
 }
 
 /// The same step spelled out (as Simulation::step for a fixed body), timing each phase [s per step].
@@ -104,23 +112,25 @@ int main(int argc, char** argv) {
 
   Scene empty = base;
   empty.bodies.clear();
-  const double t_empty = stepTime(empty, steps);
-  const double cells = static_cast<double>(base.grid.cells());
-  std::printf("\n%-28s %10s %14s %10s\n", "case", "ms/step", "ns/cell-step", "overhead");
-  std::printf("%-28s %10.3f %14.1f %10s\n", "no body", t_empty * 1e3, t_empty / cells * 1e9, "-");
   struct Case { const char* name; bool corr; IbParams::Domain dom; };
   const Case cases[] = {{"body, global correction", true, IbParams::Domain::Global},
                         {"body, small-domain correction", true, IbParams::Domain::Small},
                         {"body, no correction", false, IbParams::Domain::Global}};
-  std::vector<Scene> scenes;
+  std::vector<Scene> all{empty}, scenes;
   for (const Case& c : cases) {
     Scene s = base;
     s.ib.second_stage_correction = c.corr;
     s.ib.domain = c.dom;
-    const double t = stepTime(s, steps);
-    std::printf("%-28s %10.3f %14.1f %9.1f%%\n", c.name, t * 1e3, t / cells * 1e9, 100.0 * (t / t_empty - 1.0));
+    all.push_back(s);
     scenes.push_back(s);
   }
+  const std::vector<double> t = stepTimes(all, steps);
+  const double cells = static_cast<double>(base.grid.cells());
+  std::printf("\n%-30s %10s %14s %10s\n", "case (whole Simulation::step)", "ms/step", "ns/cell-step", "overhead");
+  std::printf("%-30s %10.3f %14.1f %10s\n", "no body", t[0] * 1e3, t[0] / cells * 1e9, "-");
+  for (std::size_t k = 0; k < scenes.size(); ++k)
+    std::printf("%-30s %10.3f %14.1f %9.1f%%\n", cases[k].name, t[k + 1] * 1e3, t[k + 1] / cells * 1e9,
+                100.0 * (t[k + 1] / t[0] - 1.0));
   std::printf("\nphase split (ms/step; the step spelled out as in Simulation::step for a fixed body):\n");
   std::printf("%-28s %9s %9s %9s %9s %9s %9s\n", "case", "fluid", "digitize", "average", "correct", "retrieve", "IB total");
   for (std::size_t k = 0; k < scenes.size(); ++k) {
