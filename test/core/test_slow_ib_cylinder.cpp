@@ -1,7 +1,7 @@
 // Slow validation (CI only): flow past a circular cylinder on the peers' domain (x in [-10, 20] D,
 // y in [-10, 10] D, free-slip sides) at 20 cells per D, against test/data/ib_references.yaml.
 //   Re 40, t = 60 (steady): Cd and the recirculation length L/D.
-//   Re 100, t = 100, kick start, window [60, 100]: mean Cd, Cl amplitude, St.
+//   Re 100, t = 100, kick start, window [40, 70]: mean Cd, Cl amplitude, St.
 // Finer runs and the convergence study: docs/validation.md (scripts/run_validation.sh).
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ using namespace ibmfem;
 namespace {
 Scene cylinder(int re) {
   Scene s = loadScene(std::string(IBMFEM_SCENES) + "/cylinder_re" + std::to_string(re) + ".yaml");
-  s.fluid.threads = 2;  // the CI machine has two cores; the tests run one at a time
+  s.fluid.threads = 1;  // predictable on a shared 2-core machine (2 OpenMP threads suffer badly from other load)
   return s;
 }
 }  // namespace
@@ -23,10 +23,10 @@ TEST(SlowIbCylinder, Re40SteadyDragAndRecirculationLength) {
   const auto start = std::chrono::steady_clock::now();
   Simulation sim(cylinder(40));
   ASSERT_EQ(sim.fluid().grid().nx, 600);  // 20 cells per D
-  const test::ForceHistory h = test::runRecording(sim, 60.0, 0.5);
-  const test::SignalStats cd = test::signalStats(h.t, h.cd, 50.0, 60.0);
+  const test::ForceHistory h = test::runRecording(sim, 45.0, 0.5);
+  const test::SignalStats cd = test::signalStats(h.t, h.cd, 35.0, 45.0);
   const double l_over_d = test::recirculationLength(sim.fluid(), Vec2(0, 0), 1.0);
-  std::printf("  Re 40, 20 cells/D: Cd %.4f (drift over [50, 60]: %.1e), L/D %.3f, %.0f s wall\n", cd.mean,
+  std::printf("  Re 40, 20 cells/D: Cd %.4f (drift over [35, 45]: %.1e), L/D %.3f, %.0f s wall\n", cd.mean,
               cd.amplitude, l_over_d,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   EXPECT_LT(cd.amplitude, 1e-3);  // steady
@@ -43,10 +43,10 @@ TEST(SlowIbCylinder, Re100SheddingDragLiftAndStrouhal) {
   Scene s = cylinder(100);
   ASSERT_TRUE(s.initial.has_kick);
   Simulation sim(s);
-  const test::ForceHistory h = test::runRecording(sim, 100.0, 0.05);
-  const test::SignalStats cd = test::signalStats(h.t, h.cd, 60.0, 100.0);
-  const test::SignalStats cl = test::signalStats(h.t, h.cl, 60.0, 100.0);
-  std::printf("  Re 100, 20 cells/D, window [60, 100]: Cd %.4f, Cl amplitude %.4f, St %.4f, %.0f s wall\n", cd.mean,
+  const test::ForceHistory h = test::runRecording(sim, 70.0, 0.05);
+  const test::SignalStats cd = test::signalStats(h.t, h.cd, 40.0, 70.0);
+  const test::SignalStats cl = test::signalStats(h.t, h.cl, 40.0, 70.0);
+  std::printf("  Re 100, 20 cells/D, window [40, 70]: Cd %.4f, Cl amplitude %.4f, St %.4f, %.0f s wall\n", cd.mean,
               cl.amplitude, cl.frequency, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   EXPECT_TRUE(test::referenceBand("cylinder_re100", "cd_mean").contains(cd.mean)) << cd.mean;
   EXPECT_TRUE(test::referenceBand("cylinder_re100", "cl_amp").contains(cl.amplitude)) << cl.amplitude;

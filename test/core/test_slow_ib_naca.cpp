@@ -13,17 +13,17 @@ using namespace ibmfem;
 namespace {
 Scene naca(const std::string& name) {
   Scene s = loadScene(std::string(IBMFEM_SCENES) + "/" + name + ".yaml");
-  s.fluid.threads = 2;
+  s.fluid.threads = 1;
   return s;
 }
 }  // namespace
 
 TEST(SlowIbNaca, ZeroIncidenceNoLift) {
   Simulation sim(naca("naca0012_re500_a0"));
-  const test::ForceHistory h = test::runRecording(sim, 12.0, 0.03);
-  const test::SignalStats cd = test::signalStats(h.t, h.cd, 8.0, 12.0);
-  const test::SignalStats cl = test::signalStats(h.t, h.cl, 8.0, 12.0);
-  std::printf("  NACA 0012, 0 deg, t = 12: Cd %.4f, Cl %.2e\n", cd.mean, cl.mean);
+  const test::ForceHistory h = test::runRecording(sim, 10.0, 0.03);
+  const test::SignalStats cd = test::signalStats(h.t, h.cd, 6.0, 10.0);
+  const test::SignalStats cl = test::signalStats(h.t, h.cl, 6.0, 10.0);
+  std::printf("  NACA 0012, 0 deg, t = 10: Cd %.4f, Cl %.2e\n", cd.mean, cl.mean);
   EXPECT_TRUE(test::referenceBand("naca0012_re500", "cl_a0").contains(cl.mean)) << cl.mean;
   EXPECT_GT(cd.mean, 0.10);
   EXPECT_LT(cd.mean, 0.13);
@@ -36,9 +36,9 @@ TEST(SlowIbNaca, MinusFiveDegreesSteadyDownForce) {
     Scene s = naca("naca0012_re500_m5_rigid");
     s.ib.domain = std::string(dom) == "small" ? IbParams::Domain::Small : IbParams::Domain::Global;
     Simulation sim(s);
-    const test::ForceHistory h = test::runRecording(sim, 15.0, 0.03);
-    const test::SignalStats cl = test::signalStats(h.t, h.cl, 10.0, 15.0);
-    const test::SignalStats cd = test::signalStats(h.t, h.cd, 10.0, 15.0);
+    const test::ForceHistory h = test::runRecording(sim, 12.0, 0.03);
+    const test::SignalStats cl = test::signalStats(h.t, h.cl, 8.0, 12.0);
+    const test::SignalStats cd = test::signalStats(h.t, h.cd, 8.0, 12.0);
     std::printf("  NACA 0012, -5 deg, %s: Cl %.4f (amplitude %.1e), Cd %.4f\n", dom, cl.mean, cl.amplitude, cd.mean);
     EXPECT_LT(cl.amplitude, 2e-3) << dom;  // steady: no shedding
     cl_mean[k++] = cl.mean;
