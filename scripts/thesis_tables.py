@@ -125,7 +125,13 @@ def figures(case, s, window, run_dir, out_dir):
     fig, ax = plt.subplots(1, 3, figsize=(15, 4))
     for a, k, title in zip(ax, picks, ["minimum", "mean", "maximum"]):
         img = plt.imread(os.path.join(run_dir, snaps[k][1]))
-        a.imshow(img)
+        # Zoom on the airfoil (x in [-1, 4] L, y in [-1.25, 1.25] L of the 10 L x 7.5 L domain); the
+        # snapshot PNG has a 16-pixel title band on top and the domain after it.
+        h = img.shape[0] - 16
+        w = h * 10.0 / 7.5
+        y0, y1 = int(16 + h * (0.5 - 1.25 / 7.5)), int(16 + h * (0.5 + 1.25 / 7.5))
+        x0, x1 = int(w * 1.5 / 10.0), int(w * 6.5 / 10.0)
+        a.imshow(img[y0:y1, x0:x1])
         a.set_title(f"{title} down-force, t = {ts[k]:.2f} s")
         a.axis("off")
     fig.tight_layout()
@@ -156,11 +162,12 @@ def main():
             window = args.window or (0.5 * t[-1], t[-1])
             m = (t >= window[0]) & (t <= window[1])
             cl_w = s["airfoil_cl [-]"][m]
-            f_cl = dominant_frequency(t[m], cl_w) if oscillating(cl_w) else "steady"
+            short = window[1] - window[0] < 10.0  # too short a record for a frequency
+            f_cl = "run too short" if short else (dominant_frequency(t[m], cl_w) if oscillating(cl_w) else "steady")
             f_te = None
             if "airfoil_te_dy [m]" in s:
                 te_w = s["airfoil_te_dy [m]"][m]
-                f_te = dominant_frequency(t[m], te_w) if oscillating(te_w) else "steady"
+                f_te = "run too short" if short else (dominant_frequency(t[m], te_w) if oscillating(te_w) else "steady")
             mode1 = float(summ["mode1_hz"]) if "mode1_hz" in summ else None
             thesis = THESIS[(angle, e)]
             rows.append(dict(angle=angle, e=e, case=CASE_NO[e], f_cl=f_cl, f_te=f_te, mode1=mode1, thesis=thesis,
