@@ -187,6 +187,10 @@ std::vector<std::string> Simulation::columns() const {
     }
     c.push_back(bodies_[b].name() + "_max_strain [-]");
   }
+  if (bodies_.size() > 1) {
+    c.push_back("total_fx [N/m]");
+    c.push_back("total_fy [N/m]");
+  }
   return c;
 }
 
@@ -205,6 +209,12 @@ TimeSeriesRow Simulation::currentRow() const {
       r.values.push_back(d.y());
     }
     r.values.push_back(solids_[b]->solid().maxStrain());
+  }
+  if (bodies_.size() > 1) {
+    Vec2 total(0, 0);
+    for (const BodyForces& f : forces_) total += f.total();
+    r.values.push_back(total.x());
+    r.values.push_back(total.y());
   }
   return r;
 }

@@ -227,3 +227,21 @@ TEST(Fsi, EchoedSceneRoundTrips) {
   EXPECT_EQ(again.solids[1].clamp_to, "cylinder");
   EXPECT_EQ(again.coupling.scheme, CouplingParams::Scheme::Strong);
 }
+
+// Forces are reported per body and in total.
+TEST(Fsi, CompoundSceneReportsForcesPerBodyAndInTotal) {
+  Simulation sim(loadScene(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml"));
+  sim.run(1.0, 20, nullptr);
+  const std::vector<std::string> cols = sim.columns();
+  const TimeSeriesRow row = sim.currentRow();
+  auto col = [&](const std::string& name) {
+    for (std::size_t k = 0; k < cols.size(); ++k)
+      if (cols[k] == name) return row.values[k];
+    ADD_FAILURE() << "no column " << name;
+    return 0.0;
+  };
+  EXPECT_NEAR(col("total_fx [N/m]"), col("cylinder_fx [N/m]") + col("flap_fx [N/m]"), 1e-12);
+  EXPECT_NEAR(col("total_fy [N/m]"), col("cylinder_fy [N/m]") + col("flap_fy [N/m]"), 1e-12);
+  EXPECT_GT(col("cylinder_fx [N/m]"), 0.0);  // drag on the cylinder
+  EXPECT_GE(col("coupling_iterations"), 1.0);
+}
