@@ -112,15 +112,17 @@ int main(int argc, char** argv) {
 
   Scene empty = base;
   empty.bodies.clear();
-  struct Case { const char* name; bool corr; IbParams::Domain dom; };
-  const Case cases[] = {{"body, global correction", true, IbParams::Domain::Global},
-                        {"body, small-domain correction", true, IbParams::Domain::Small},
-                        {"body, no correction", false, IbParams::Domain::Global}};
+  struct Case { const char* name; bool corr; IbParams::Domain dom; IbParams::Scheme scheme; };
+  const Case cases[] = {{"body, global correction", true, IbParams::Domain::Global, IbParams::Scheme::TwoStage},
+                        {"body, small-domain correction", true, IbParams::Domain::Small, IbParams::Scheme::TwoStage},
+                        {"body, no correction", false, IbParams::Domain::Global, IbParams::Scheme::TwoStage},
+                        {"body, body_force (eq. 2.6-2.8)", true, IbParams::Domain::Global, IbParams::Scheme::BodyForce}};
   std::vector<Scene> all{empty}, scenes;
   for (const Case& c : cases) {
     Scene s = base;
     s.ib.second_stage_correction = c.corr;
     s.ib.domain = c.dom;
+    s.ib.scheme = c.scheme;
     all.push_back(s);
     scenes.push_back(s);
   }
@@ -134,6 +136,7 @@ int main(int argc, char** argv) {
   std::printf("\nphase split (ms/step; the step spelled out as in Simulation::step for a fixed body):\n");
   std::printf("%-28s %9s %9s %9s %9s %9s %9s\n", "case", "fluid", "digitize", "average", "correct", "retrieve", "IB total");
   for (std::size_t k = 0; k < scenes.size(); ++k) {
+    if (scenes[k].ib.scheme != IbParams::Scheme::TwoStage) continue;  // the split below spells out the two-stage step
     const Phases p = phaseTimes(scenes[k], steps);
     const double ib = p.digitize + p.average + p.correct + p.retrieve;
     std::printf("%-28s %9.3f %9.3f %9.3f %9.3f %9.3f %9.3f (%.1f%% of fluid)\n", cases[k].name, p.fluid * 1e3,

@@ -181,6 +181,9 @@ void parseBodySections(YamlMap& root, Scene& s) {
   }
   if (root.has("ib")) {
     YamlMap ib = root.map("ib");
+    s.ib.scheme = ib.choice("scheme", {"two_stage", "body_force"}, "two_stage") == "body_force"
+                      ? IbParams::Scheme::BodyForce
+                      : IbParams::Scheme::TwoStage;
     s.ib.second_stage_correction = ib.boolean("correction", true);
     s.ib.domain = ib.choice("domain", {"global", "small"}, "global") == "small" ? IbParams::Domain::Small
                                                                               : IbParams::Domain::Global;
@@ -296,7 +299,8 @@ void emitBodySections(YAML::Emitter& e, const Scene& s) {
     << (s.coupling.scheme == CouplingParams::Scheme::Strong ? "strong" : "explicit") << YAML::Key << "tolerance"
     << YAML::Value << s.coupling.tolerance << YAML::Key << "max_iterations" << YAML::Value << s.coupling.max_iterations
     << YAML::Key << "omega0" << YAML::Value << s.coupling.omega0 << YAML::EndMap;
-  e << YAML::Key << "ib" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "correction" << YAML::Value
+  e << YAML::Key << "ib" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "scheme" << YAML::Value
+    << (s.ib.scheme == IbParams::Scheme::BodyForce ? "body_force" : "two_stage") << YAML::Key << "correction" << YAML::Value
     << s.ib.second_stage_correction << YAML::Key << "domain" << YAML::Value
     << (s.ib.domain == IbParams::Domain::Small ? "small" : "global") << YAML::Key << "margin" << YAML::Value << s.ib.margin_cells << YAML::Key
     << "solver" << YAML::Value << (s.ib.solver == PoissonMethod::Fft ? "fft" : "cholmod") << YAML::Key << "band"

@@ -133,7 +133,8 @@ double Simulation::chooseDt() const {
 
 void Simulation::checkHealth(double dt) {
   diag_ = fluid_.diagnose(dt);
-  if (ib_ && !scene_.ib.second_stage_correction) diag_.max_divergence = projected_divergence_;
+  if (ib_ && !scene_.ib.second_stage_correction && scene_.ib.scheme == IbParams::Scheme::TwoStage)
+    diag_.max_divergence = projected_divergence_;
   if (!diag_.finite) throw SimulationDiverged(step_, time(), "non-finite velocity or pressure (the flow blew up)");
   if (diag_.cfl > scene_.time.cfl_limit)
     throw SimulationDiverged(step_, time(), "CFL " + fmt(diag_.cfl) + " exceeds the limit time.cfl_limit = " +

@@ -37,6 +37,12 @@ void Simulation::step() {
 void Simulation::fluidStep(double dt) {
   if (ib_) digitize();  // alpha, v_p from the current surfaces (eq. 2.14-2.16)
   fluid_.predict(dt);   // u_I (eq. 2.17)
+  if (ib_ && scene_.ib.scheme == IbParams::Scheme::BodyForce) {
+    ib_->average(fluid_);  // u* = u_I + dt f_p, f_p = alpha (v_p - u_I) / dt (eq. 2.6-2.8)
+    fluid_.project(dt);    // p, u^{n+1}: one projection that already sees the body
+    retrieveLoads();
+    return;
+  }
   fluid_.project(dt);   // p1, u1 (eq. 2.18-2.19)
   if (!ib_) return;
   // Without the second-stage correction the averaged field is not divergence-free near the bodies:

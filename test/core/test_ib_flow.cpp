@@ -111,3 +111,27 @@ TEST(IbFlow, CoarseCylinderRe40DragInBandAndSmallDomainOvershoots) {
   EXPECT_LT(cd[0], 1.70);
   EXPECT_GT(cd[1], cd[0] + 0.3);  // the confined phi of the small domain (docs/validation.md)
 }
+
+// Kajishima's original order (eq. 2.6-2.8, `ib.scheme: body_force`): one projection after the
+// averaging. Continuity is then exact everywhere, the body is held nearly at rest, and the drag
+// agrees with the two-stage scheme's.
+TEST(IbFlow, BodyForceSchemeIsDivergenceFreeAndAgreesWithTwoStage) {
+  Scene s = coarseCylinder("global");
+  s.ib.scheme = IbParams::Scheme::BodyForce;
+  Simulation bf(s);
+  double worst = 0;
+  for (int k = 0; k < 60; ++k) {
+    bf.step();
+    worst = std::max(worst, test::relativeDivergence(bf.fluid()));
+  }
+  EXPECT_LT(worst, 1e-10);
+  Simulation two(coarseCylinder("global"));
+  test::runRecording(bf, 10.0, 1.0);
+  test::runRecording(two, 10.0, 1.0);
+  const double cd_bf = bf.coefficientsOf(0).cd, cd_two = two.coefficientsOf(0).cd;
+  std::printf("  10 cells/D, t = 10: Cd body_force %.4f, two-stage (global) %.4f\n", cd_bf, cd_two);
+  EXPECT_GT(cd_bf, 1.40);
+  EXPECT_LT(cd_bf, 1.70);
+  EXPECT_NEAR(cd_bf, cd_two, 0.03 * cd_two);
+  EXPECT_LT(std::abs(bf.coefficientsOf(0).cl), 5e-3);
+}

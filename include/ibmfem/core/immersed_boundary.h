@@ -21,6 +21,10 @@
 namespace ibmfem {
 
 struct IbParams {
+  /// two_stage: the thesis's order (project, then average, then correct: eq. 2.17-2.23).
+  /// body_force: Kajishima's original order (eq. 2.6-2.8): average the predicted velocity,
+  /// u* = u_I + dt f_p with f_p = alpha (v_p - u_I) / dt, then one projection; no second Poisson solve.
+  enum class Scheme { TwoStage, BodyForce } scheme = Scheme::TwoStage;
   bool second_stage_correction = true;  ///< false reproduces "fractional step without correction" (§3.1.2)
   /// Where eq. 2.21 is solved. Small: the thesis's small domain (Fig. 2.3), the bodies' box plus a
   /// margin, Neumann on its sides. Global: the whole grid with the projection's own fast solver; phi
