@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the package (Release) in a catkin workspace at $IBMFEM_WS (default: ./ws, git-ignored).
+# Builds the package (Release) in a catkin workspace at $IBMFEM_WS (default: ~/ibmfem_ws).
 # The workspace's src/ibmfem is a link to this checkout; a second run reuses the build.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Quick start, step 1: installs every dependency from Debian's archive, builds the package in a
-# catkin workspace (./ws), and runs the default scene headless with no ROS master.
+# catkin workspace (~/ibmfem_ws, or $IBMFEM_WS), and runs the default scene headless with no ROS master.
 # Idempotent: a second run reuses the installed packages and the build.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"

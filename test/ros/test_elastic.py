@@ -23,6 +23,8 @@ import threading
 import time
 import unittest
 
+from ros_test_support import TopicCollector
+
 import dynamic_reconfigure.client
 import rosbag
 import rospy
@@ -37,31 +39,16 @@ def te_series(msgs):
     return {round(m.sim_time, 9): m.tracked_dy[0] for m in msgs if len(m.tracked_dy)}
 
 
-class ElasticTest(unittest.TestCase):
+class ElasticTest(TopicCollector, unittest.TestCase):
     def setUp(self):
-        self.lock = threading.Lock()
+        self.init_collector()
         self.coef, self.changes, self.status, self.mesh, self.solid = [], [], [], [], []
         for topic, typ, lst in (("coefficients", Coefficients, self.coef), ("parameter_changes", ParameterChange,
                                 self.changes), ("status", Status, self.status), ("mesh", Marker, self.mesh),
                                 ("solid_state", SolidState, self.solid)):
-            rospy.Subscriber("/ibmfem/" + topic, typ, self._add(lst), queue_size=10000)
+            rospy.Subscriber("/ibmfem/" + topic, typ, self.collector(lst), queue_size=10000)
         self.client = dynamic_reconfigure.client.Client("/ibmfem/ibmfem_node", timeout=30)
 
-    def _add(self, lst):
-        def cb(m):
-            with self.lock:
-                lst.append(m)
-        return cb
-
-    def wait_for(self, pred, timeout, what):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            with self.lock:
-                r = pred()
-            if r:
-                return r
-            time.sleep(0.02)
-        self.fail("timed out waiting for " + what)
 
     def change(self, name, value):
         def seen():

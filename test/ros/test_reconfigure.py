@@ -6,36 +6,23 @@ import threading
 import time
 import unittest
 
+from ros_test_support import TopicCollector
+
 import dynamic_reconfigure.client
 import rospy
 import rostest
 from ibmfem.msg import Coefficients, ParameterChange, Status
 
 
-class ReconfigureTest(unittest.TestCase):
+class ReconfigureTest(TopicCollector, unittest.TestCase):
     def setUp(self):
-        self.lock = threading.Lock()
+        self.init_collector()
         self.coef, self.changes, self.status = [], [], []
-        rospy.Subscriber("/ibmfem/coefficients", Coefficients, self._add(self.coef), queue_size=10000)
-        rospy.Subscriber("/ibmfem/parameter_changes", ParameterChange, self._add(self.changes), queue_size=100)
-        rospy.Subscriber("/ibmfem/status", Status, self._add(self.status), queue_size=1000)
+        rospy.Subscriber("/ibmfem/coefficients", Coefficients, self.collector(self.coef), queue_size=10000)
+        rospy.Subscriber("/ibmfem/parameter_changes", ParameterChange, self.collector(self.changes), queue_size=100)
+        rospy.Subscriber("/ibmfem/status", Status, self.collector(self.status), queue_size=1000)
         self.client = dynamic_reconfigure.client.Client("/ibmfem/ibmfem_node", timeout=30)
 
-    def _add(self, lst):
-        def cb(m):
-            with self.lock:
-                lst.append(m)
-        return cb
-
-    def wait_for(self, pred, timeout, what):
-        deadline = time.time() + timeout
-        while time.time() < deadline:
-            with self.lock:
-                r = pred()
-            if r:
-                return r
-            time.sleep(0.05)
-        self.fail("timed out waiting for " + what)
 
     def change(self, name):
         return self.wait_for(lambda: [c for c in self.changes if c.name == name], 20, "a change of " + name)[-1]
