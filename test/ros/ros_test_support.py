@@ -18,10 +18,11 @@ class TopicCollector:
     def wait_for(self, pred, timeout, what, poll=0.02):
         """Polls pred() under the lock until it returns something true; fails the test after timeout [s]."""
         deadline = time.time() + timeout
+        r = None
         while time.time() < deadline:
             with self.lock:
                 r = pred()
             if r:
                 return r
             time.sleep(poll)
-        raise AssertionError("timed out waiting for " + what)
+        self.assertTrue(r, "timed out waiting for " + what)
