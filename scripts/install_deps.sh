@@ -25,3 +25,10 @@ if ((${#missing[@]})); then
 else
   echo "[ibmfem] all Debian dependencies already installed"
 fi
+
+# roslaunch resolves "localhost"; a bare root (debootstrap minbase, some containers) has no /etc/hosts.
+if ! getent hosts localhost >/dev/null 2>&1; then
+  echo "[ibmfem] 'localhost' does not resolve (no /etc/hosts entry): adding '127.0.0.1 localhost' for ROS"
+  SUDO=""; [[ $(id -u) -eq 0 ]] || SUDO="sudo"
+  echo "127.0.0.1 localhost" | $SUDO tee -a /etc/hosts >/dev/null
+fi
