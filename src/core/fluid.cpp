@@ -203,8 +203,6 @@ double FluidSolver::gradientScale() const {
 double FluidSolver::kineticEnergy() const {
   double e = 0.0;
   for (int a = 0; a < 2; ++a) {
-    int i0, i1, j0, j1;
-    unknownRange(a, i0, i1, j0, j1);
     // Every face owns the area dx*dy (boundary faces with a prescribed value count half).
     for (int j = 0; j < grid_.ny + (a == 1 ? 1 : 0); ++j)
       for (int i = 0; i < grid_.nx + (a == 0 ? 1 : 0); ++i) {
