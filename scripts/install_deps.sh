@@ -26,9 +26,16 @@ else
   echo "[ibmfem] all Debian dependencies already installed"
 fi
 
-# roslaunch resolves "localhost"; a bare root (debootstrap minbase, some containers) has no /etc/hosts.
+# roslaunch resolves "localhost" and this machine's own hostname (its XML-RPC servers announce
+# http://HOSTNAME:PORT/); a bare root (debootstrap minbase, some containers) has no /etc/hosts. Add
+# the entries a Debian installer writes.
+SUDO=""; [[ $(id -u) -eq 0 ]] || SUDO="sudo"
 if ! getent hosts localhost >/dev/null 2>&1; then
-  echo "[ibmfem] 'localhost' does not resolve (no /etc/hosts entry): adding '127.0.0.1 localhost' for ROS"
-  SUDO=""; [[ $(id -u) -eq 0 ]] || SUDO="sudo"
+  echo "[ibmfem] 'localhost' does not resolve: adding '127.0.0.1 localhost' to /etc/hosts for ROS"
   echo "127.0.0.1 localhost" | $SUDO tee -a /etc/hosts >/dev/null
+fi
+host=$(hostname 2>/dev/null || true)
+if [[ -n "$host" ]] && ! getent hosts "$host" >/dev/null 2>&1; then
+  echo "[ibmfem] hostname '$host' does not resolve: adding '127.0.1.1 $host' to /etc/hosts for ROS"
+  echo "127.0.1.1 $host" | $SUDO tee -a /etc/hosts >/dev/null
 fi

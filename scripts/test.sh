@@ -5,6 +5,8 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/env.sh"
 bash "$IBMFEM_SRC/scripts/install_deps.sh"
 bash "$IBMFEM_SRC/scripts/build.sh"
+# The rostests are local: if this machine's name still does not resolve, let ROS announce localhost.
+getent hosts "$(hostname)" >/dev/null 2>&1 || export ROS_HOSTNAME=localhost
 rm -rf "$IBMFEM_WS/build/test_results"
 catkin_make -C "$IBMFEM_WS" -j"${IBMFEM_JOBS:-$(nproc)}" run_tests
 set +e
