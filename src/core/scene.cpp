@@ -173,9 +173,7 @@ void Scene::validate() const {
   try {
     fluid.validate();
   } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    const auto colon = msg.find(": ");
-    throw SceneError(colon == std::string::npos ? "" : msg.substr(0, colon), colon == std::string::npos ? msg : msg.substr(colon + 2));
+    throw sceneErrorFrom(e);
   }
   if (!time.adaptive()) {
     const double visc = fluid.nu * time.dt * (1.0 / (grid.dx * grid.dx) + 1.0 / (grid.dy * grid.dy));

@@ -135,9 +135,7 @@ void parseBodySections(YamlMap& root, Scene& s) {
     try {
       solid.validate("bodies[" + std::to_string(n) + "].solid");
     } catch (const std::invalid_argument& e) {
-      const std::string msg = e.what();
-      const auto colon = msg.find(": ");
-      throw SceneError(msg.substr(0, colon), msg.substr(colon + 2));
+      throw sceneErrorFrom(e);
     }
     if (!solid.rigid && p.motion != BodyParams::Motion::Fixed)
       throw SceneError("bodies[" + std::to_string(n) + "].motion", "an elastic body moves by its own dynamics; give no prescribed motion");
@@ -174,9 +172,7 @@ void parseBodySections(YamlMap& root, Scene& s) {
     try {
       s.coupling.validate();
     } catch (const std::invalid_argument& e) {
-      const std::string msg = e.what();
-      const auto colon = msg.find(": ");
-      throw SceneError(msg.substr(0, colon), msg.substr(colon + 2));
+      throw sceneErrorFrom(e);
     }
   }
   if (root.has("ib")) {

@@ -120,7 +120,6 @@ void Simulation::stepStrong(double dt) {
     if (solids_[b]) saved_solid[b] = solids_[b]->solid().state();
   // Predictor: positions advanced with the current velocities.
   Eigen::VectorXd x_n = interfaceState();
-  const Eigen::Index half_blocks = x_n.size();
   Eigen::VectorXd x = x_n;
   {
     Eigen::Index k = 0;
@@ -131,7 +130,6 @@ void Simulation::stepStrong(double dt) {
       k += 4 * n;
     }
   }
-  (void)half_blocks;
   AitkenRelaxation aitken(scene_.coupling.omega0);
   // Convergence: RMS of the position residual over the surface nodes, relative to the reference
   // length (velocities are relaxed with the positions but not measured: they follow from them).

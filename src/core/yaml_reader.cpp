@@ -15,6 +15,13 @@ std::string show(const YAML::Node& n) {
 }
 }  // namespace
 
+SceneError sceneErrorFrom(const std::invalid_argument& e) {
+  const std::string msg = e.what();
+  const auto colon = msg.find(": ");
+  if (colon == std::string::npos) return SceneError("", msg);
+  return SceneError(msg.substr(0, colon), msg.substr(colon + 2));
+}
+
 YAML::Node loadYamlFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw SceneError("", "cannot read scene file '" + path + "'");

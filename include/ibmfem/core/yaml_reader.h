@@ -23,6 +23,10 @@ class SceneError : public std::runtime_error {
   std::string key_;
 };
 
+/// A parameter struct's validate() throws std::invalid_argument("key.path: why"); this turns it into
+/// the SceneError of that key (the whole text is the reason when there is no "key: " prefix).
+SceneError sceneErrorFrom(const std::invalid_argument& e);
+
 class YamlMap {
  public:
   /// `path` is the key path of this map ("" for the document root).
