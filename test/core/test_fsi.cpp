@@ -10,6 +10,7 @@
 #include "ibmfem/core/scene.h"
 #include "ibmfem/core/simulation.h"
 #include "ibmfem/core/yaml_reader.h"
+#include "scene_test_utils.h"
 
 using namespace ibmfem;
 
@@ -22,12 +23,7 @@ std::string readFile(const std::string& path) {
   return s.str();
 }
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  if (p != std::string::npos) s.replace(p, from.size(), to);
-  return s;
-}
+using test::replaced;
 
 // The shipped compound scene (rigid cylinder + elastic flap clamped to it, channel), made light.
 Scene lightFlap(const char* scheme, double rho_s) {

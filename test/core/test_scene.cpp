@@ -9,6 +9,7 @@
 #include "ibmfem/core/scene.h"
 #include "ibmfem/core/simulation.h"
 #include "ibmfem/core/yaml_reader.h"
+#include "scene_test_utils.h"
 
 using namespace ibmfem;
 
@@ -27,11 +28,7 @@ boundary:
   top: {type: periodic}
 )";
 
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  const auto p = s.find(from);
-  EXPECT_NE(p, std::string::npos) << from;
-  return s.replace(p, from.size(), to);
-}
+using test::replaced;
 
 // Expects parseScene to throw a SceneError whose key and message contain the given parts.
 void expectRejected(const std::string& yaml, const std::string& key, const std::string& why) {
