@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
   Scene empty = base;
   empty.bodies.clear();
   struct Case { const char* name; bool corr; IbParams::Domain dom; IbParams::Scheme scheme; };
-  const Case cases[] = {{"body, global correction", true, IbParams::Domain::Global, IbParams::Scheme::TwoStage},
+  const Case cases[] = {{"body, windowed correction", true, IbParams::Domain::Windowed, IbParams::Scheme::TwoStage},
+                        {"body, global correction", true, IbParams::Domain::Global, IbParams::Scheme::TwoStage},
                         {"body, small-domain correction", true, IbParams::Domain::Small, IbParams::Scheme::TwoStage},
                         {"body, no correction", false, IbParams::Domain::Global, IbParams::Scheme::TwoStage},
                         {"body, body_force (eq. 2.6-2.8)", true, IbParams::Domain::Global, IbParams::Scheme::BodyForce}};

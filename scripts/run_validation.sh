@@ -6,6 +6,8 @@
 #        margin (Re 40 coarse, small-domain margins)
 #        naca_fsi (the §4.1 domain: 0 deg and -5 deg, global / small / no correction)
 #        naca_val (the §3.1.1 domain, the same six variants)
+#        windowed (the default windowed correction against the global one: Re 40 and Re 100 at
+#        20 cells/D on +-20 D, NACA 0012 at -5 deg in the §4.1 domain, Δt 0.003 and 0.0015)
 # The cylinder resolutions are made from the shipped 20-cells-per-D scenes by changing grid.cells.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -55,6 +57,14 @@ for c in "${cases[@]}"; do
           > "$out/scenes/naca0012_re500_a0_$v.yaml"
         one "$out/scenes/naca0012_re500_a0_$v.yaml" "naca0012_re500_a0_$v" 30
       done ;;
+    windowed)
+      cyl 40 20 60 "{domain: global}" _global
+      cyl 100 20 150 "{domain: global}" _global cylinder_re100_wide
+      for d in global windowed; do for dt in 0.003 0.0015; do
+        sed -e "s/^name: .*/name: naca_m5_${d}_$dt/" -e "s/domain: windowed/domain: $d/" -e "s/dt: 0.003/dt: $dt/" \
+          "$scenes/naca0012_re500_m5_rigid.yaml" > "$out/scenes/naca_m5_${d}_$dt.yaml"
+        one "$out/scenes/naca_m5_${d}_$dt.yaml" "naca_m5_${d}_$dt" 30
+      done; done ;;
     naca_val)
       for a in 0 m5; do for v in "" _small _nocorr; do
         one "$scenes/naca0012_validation_$a$v.yaml" "naca0012_validation_$a$v" 20; done; done ;;

@@ -126,6 +126,22 @@ void FluidSolver::fillScalarGhosts(Field& f) const {
   }
 }
 
+void FluidSolver::applyGradient(const Field& phi, double dt, VelocityField& u) const {
+  const Grid& g = grid_;
+  const double f = dt / params_.rho;
+  for (int a = 0; a < 2; ++a) {
+    int i0, i1, j0, j1;
+    unknownRange(a, i0, i1, j0, j1);
+    const int s = g.step(a);
+    const double inv_h = 1.0 / g.h(a);
+    double* ua = u[a].data();
+    const double* ph = phi.data();
+    for (int j = j0; j <= j1; ++j)
+      for (int k = g.idx(i0, j), k1 = g.idx(i1, j); k <= k1; ++k) ua[k] -= f * faceGradient(ph, k, s, inv_h);
+  }
+  boundary_.fillGhosts(u);
+}
+
 void FluidSolver::correctVelocity(const Field& phi, double dt, int ci0, int cj0, int ci1, int cj1) {
   const Grid& g = grid_;
   const double f = dt / params_.rho;
@@ -163,7 +179,7 @@ double FluidSolver::maxDivergence() const {
   return m;
 }
 
-FluidDiagnostics FluidSolver::diagnose(double dt) const {
+FluidDiagnostics FluidSolver::diagnose(double dt, const CellMask* unchecked) const {
   FluidDiagnostics d;
   const Grid& g = grid_;
   const StencilView v(g, u_);
@@ -180,7 +196,18 @@ FluidDiagnostics FluidSolver::diagnose(double dt) const {
       row_finite = row_finite && (uc - uc) == 0.0 && (vc - vc) == 0.0 && (p_[k] - p_[k]) == 0.0;
       cfl_rate = std::max(cfl_rate, std::abs(uc) * v.inv_h[0] + std::abs(vc) * v.inv_h[1]);
       speed2 = std::max(speed2, uc * uc + vc * vc);
-      div = std::max(div, std::abs(divergence(v, k)));
+    }
+    // Divergence over the row, in segments that leave out the unchecked cells (no per-cell test).
+    auto divergenceMax = [&](int i0, int i1) {
+      for (int i = std::max(0, i0); i <= std::min(g.nx - 1, i1); ++i) div = std::max(div, std::abs(divergence(v, g.idx(i, j))));
+    };
+    if (!unchecked || j < unchecked->outer.j0 || j > unchecked->outer.j1) {
+      divergenceMax(0, g.nx - 1);
+    } else {
+      const CellRange &o = unchecked->outer, &in = unchecked->inner;
+      divergenceMax(0, o.i0 - 1);
+      divergenceMax(o.i1 + 1, g.nx - 1);
+      if (j >= in.j0 && j <= in.j1) divergenceMax(std::max(in.i0, o.i0), std::min(in.i1, o.i1));
     }
     finite = finite && row_finite;
   }

@@ -94,8 +94,15 @@ void ImmersedBoundary::average(FluidSolver& fluid) const {
 }
 
 void ImmersedBoundary::correct(FluidSolver& fluid, double dt) {
+  const bool windowed = params_.domain == IbParams::Domain::Windowed;
+  if (!windowed || !params_.second_stage_correction || box_.empty()) {
+    // Nothing left pending by this step (a projection already removed the last one's).
+    pending_.coeffs.clear();
+    previous_.coeffs.clear();
+  }
   if (!params_.second_stage_correction || box_.empty()) return;
-  if (params_.domain == IbParams::Domain::Global) correctGlobal(fluid, dt);
+  if (windowed) correctWindowed(fluid, dt);
+  else if (params_.domain == IbParams::Domain::Global) correctGlobal(fluid, dt);
   else correctSmall(fluid, dt);
   fluid.refreshGhosts();
 }

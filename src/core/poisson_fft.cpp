@@ -2,6 +2,7 @@
 #include <fftw3.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -73,7 +74,7 @@ struct FftPoissonSolver::Impl {
   double off;                        // off-diagonal 1/h_s^2
   int pinned_mode = -1;              // singular mode (lambda = 0 with a singular s-direction)
   fftw_plan fwd_t = nullptr, bwd_t = nullptr, fwd_s = nullptr, bwd_s = nullptr;
-  std::map<int, fftw_plan> fwd_lines;  // forward transform of a run of that many lines (supported rhs)
+  std::map<int, fftw_plan> fwd_lines, bwd_lines;  // transforms of a run of that many lines (supported rhs, windows)
 
   Impl(int nx_, int ny_, double dx, double dy, const PoissonBoundary& bc_, int threads_)
       : nx(nx_), ny(ny_), bc(bc_), threads(std::max(1, threads_)) {
@@ -98,7 +99,8 @@ struct FftPoissonSolver::Impl {
   ~Impl() {
     for (fftw_plan p : {fwd_t, bwd_t, fwd_s, bwd_s})
       if (p) fftw_destroy_plan(p);
-    for (auto& kv : fwd_lines) fftw_destroy_plan(kv.second);
+    for (auto* m : {&fwd_lines, &bwd_lines})
+      for (auto& kv : *m) fftw_destroy_plan(kv.second);
   }
 
   void makePlans() {
@@ -171,21 +173,22 @@ struct FftPoissonSolver::Impl {
       for (int i = 0; i < nx; ++i) p[static_cast<std::size_t>(j) * nx + i] = buf[static_cast<std::size_t>(i) * ny + j] * inv;
   }
 
-  /// Thomas sweeps, vectorised across wavenumbers; each thread owns a contiguous block of m.
-  void solveTridiagonals() {
+  /// Thomas sweeps on x (laid out like buf), vectorised across wavenumbers; each thread owns a
+  /// contiguous block of m.
+  void solveTridiagonals(double* xs) {
     if (pinned_mode >= 0) {  // consistent rhs for the singular mode: zero mean, and x[0] pinned
       double mean = 0.0;
-      for (int s = 0; s < n_s; ++s) mean += buf[static_cast<std::size_t>(s) * n_t + pinned_mode];
+      for (int s = 0; s < n_s; ++s) mean += xs[static_cast<std::size_t>(s) * n_t + pinned_mode];
       mean /= n_s;
-      for (int s = 0; s < n_s; ++s) buf[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
-      buf[pinned_mode] = 0.0;
+      for (int s = 0; s < n_s; ++s) xs[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
+      xs[pinned_mode] = 0.0;
     }
 #pragma omp parallel num_threads(threads)
     {
       const int nth = omp_get_num_threads(), id = omp_get_thread_num();
       const int m0 = static_cast<int>(static_cast<long>(n_t) * id / nth);
       const int m1 = static_cast<int>(static_cast<long>(n_t) * (id + 1) / nth);
-      double* x = buf.data();
+      double* x = xs;
       const double* c = cp.data();
       const double* inv = inv_den.data();
       for (int m = m0; m < m1; ++m) x[m] *= inv[m];
@@ -202,10 +205,69 @@ struct FftPoissonSolver::Impl {
     }
     if (pinned_mode >= 0) {  // return the zero-mean solution
       double mean = 0.0;
-      for (int s = 0; s < n_s; ++s) mean += buf[static_cast<std::size_t>(s) * n_t + pinned_mode];
+      for (int s = 0; s < n_s; ++s) mean += xs[static_cast<std::size_t>(s) * n_t + pinned_mode];
       mean /= n_s;
-      for (int s = 0; s < n_s; ++s) buf[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
+      for (int s = 0; s < n_s; ++s) xs[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
     }
+  }
+
+  /// The same for a rhs whose lines outside s0..s1 are zero and are not even read (nor need to be
+  /// set): the sweeps write them without reading.
+  void solveTridiagonalsSupported(double* xs, int s0, int s1) {
+    // The pinned mode's mean couples all lines: solve that one column in full on its own, then put it
+    // back over what the sweeps below leave in it.
+    std::vector<double> pinned;
+    if (pinned_mode >= 0) {
+      pinned.resize(n_s);
+      for (int s = 0; s < n_s; ++s) pinned[s] = s >= s0 && s <= s1 ? xs[static_cast<std::size_t>(s) * n_t + pinned_mode] : 0.0;
+      double mean = 0.0;
+      for (double v : pinned) mean += v;
+      mean /= n_s;
+      for (double& v : pinned) v -= mean;
+      pinned[0] = 0.0;
+      const std::size_t m = pinned_mode;
+      pinned[0] *= inv_den[m];
+      for (int s = 1; s < n_s; ++s) pinned[s] = (pinned[s] - off * pinned[s - 1]) * inv_den[s * n_t + m];
+      for (int s = n_s - 2; s >= 0; --s) pinned[s] -= cp[s * n_t + m] * pinned[s + 1];
+      mean = 0.0;
+      for (double v : pinned) mean += v;
+      mean /= n_s;
+      for (double& v : pinned) v -= mean;
+    }
+#pragma omp parallel num_threads(threads)
+    {
+      const int nth = omp_get_num_threads(), id = omp_get_thread_num();
+      const int m0 = static_cast<int>(static_cast<long>(n_t) * id / nth);
+      const int m1 = static_cast<int>(static_cast<long>(n_t) * (id + 1) / nth);
+      double* x = xs;
+      const double* c = cp.data();
+      const double* inv = inv_den.data();
+      {
+        const std::size_t r = static_cast<std::size_t>(s0) * n_t;  // lines below s0 eliminate to zero
+        for (int m = m0; m < m1; ++m) x[r + m] *= inv[r + m];
+      }
+      for (int s = s0 + 1; s < n_s; ++s) {
+        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r - n_t;
+        if (s <= s1) {
+#pragma omp simd
+          for (int m = m0; m < m1; ++m) x[r + m] = (x[r + m] - off * x[q + m]) * inv[r + m];
+        } else {
+#pragma omp simd
+          for (int m = m0; m < m1; ++m) x[r + m] = -off * x[q + m] * inv[r + m];
+        }
+      }
+      for (int s = n_s - 2; s >= 0; --s) {
+        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r + n_t;
+        if (s >= s0) {
+#pragma omp simd
+          for (int m = m0; m < m1; ++m) x[r + m] -= c[r + m] * x[q + m];
+        } else {
+#pragma omp simd
+          for (int m = m0; m < m1; ++m) x[r + m] = -c[r + m] * x[q + m];
+        }
+      }
+    }
+    for (std::size_t s = 0; s < pinned.size(); ++s) xs[s * n_t + pinned_mode] = pinned[s];
   }
 
   void divideEigenvalues() {
@@ -217,18 +279,120 @@ struct FftPoissonSolver::Impl {
       }
   }
 
-  /// Forward plan for `count` consecutive transformed lines, made on first use. FFTW_ESTIMATE does not
-  /// touch the arrays, so it may be planned while buf holds data.
-  fftw_plan linesPlan(int count) {
-    auto it = fwd_lines.find(count);
-    if (it != fwd_lines.end()) return it->second;
+  /// Plan for `count` consecutive transformed lines, made on first use. By estimate: a moving body
+  /// asks for new counts now and then, and measuring (which would also overwrite buf) stalls the run
+  /// for ~0.26 s per count on the thesis grid to gain ~7 % on these transforms. Callers still get the
+  /// plan before they put data in buf.
+  fftw_plan linesPlan(int count, bool forward = true) {
+    std::map<int, fftw_plan>& plans = forward ? fwd_lines : bwd_lines;
+    auto it = plans.find(count);
+    if (it != plans.end()) return it->second;
     std::lock_guard<std::mutex> lock(plannerMutex());
     fftw_plan_with_nthreads(threads);
     int n[1] = {n_t};
     fftw_plan pl = fftw_plan_many_r2r(1, n, count, buf.data(), nullptr, 1, n_t, buf.data(), nullptr, 1, n_t,
-                                      &tt.forward, FFTW_ESTIMATE);
+                                      forward ? &tt.forward : &tt.backward, FFTW_ESTIMATE);
     if (!pl) throw std::runtime_error("poisson: FFTW could not create a plan");
-    return fwd_lines[count] = pl;
+    return plans[count] = pl;
+  }
+
+  /// A line-run plan made on buf may run on `p` if p is aligned like buf.
+  bool alignedLikeBuf(const double* p) const { return fftw_alignment_of(const_cast<double*>(p)) == fftw_alignment_of(const_cast<double*>(buf.data())); }
+
+  /// Lines s0..s1 (clamped) of the support; false when there are none.
+  bool supportLines(const RhsSupport& sup, int& s0, int& s1) const {
+    s0 = std::max(0, axis_t == 0 ? sup.j0 : sup.i0);
+    s1 = std::min(n_s - 1, axis_t == 0 ? sup.j1 : sup.i1);
+    return s0 <= s1;
+  }
+
+  /// Zeroes x (laid out like buf) and gathers the rhs lines s0..s1 into it.
+  void gatherLines(const std::vector<double>& rhs, int s0, int s1, double* x) const {
+    std::fill(x, x + buf.size(), 0.0);
+    copyLines(rhs, s0, s1, x);
+  }
+  /// Gathers the rhs lines s0..s1 into x (laid out like buf); the other lines are not touched.
+  void copyLines(const std::vector<double>& rhs, int s0, int s1, double* x) const {
+    if (axis_t == 0) {
+      std::copy(rhs.begin() + static_cast<std::ptrdiff_t>(s0) * nx, rhs.begin() + static_cast<std::ptrdiff_t>(s1 + 1) * nx,
+                x + static_cast<std::size_t>(s0) * n_t);
+    } else {
+      for (int i = s0; i <= s1; ++i)
+        for (int j = 0; j < ny; ++j) x[static_cast<std::size_t>(i) * ny + j] = rhs[static_cast<std::size_t>(j) * nx + i];
+    }
+  }
+
+  /// buf transformed along t (both axes periodic: along s too) -> the solution transformed along t.
+  void solveTransformed() {
+    if (transform_both) {
+      fftw_execute(fwd_s);
+      divideEigenvalues();
+      fftw_execute(bwd_s);
+    } else {
+      solveTridiagonals(buf.data());
+    }
+  }
+
+  void solveCoefficients(const std::vector<double>& rhs, const RhsSupport& sup, std::vector<double>& c) {
+    if (rhs.size() != buf.size()) throw std::invalid_argument("poisson: rhs has the wrong size");
+    c.resize(buf.size());
+    int s0, s1;
+    const bool lines = supportLines(sup, s0, s1);
+    double* first = c.data() + static_cast<std::size_t>(lines ? s0 : 0) * n_t;
+    if (!transform_both && lines && alignedLikeBuf(first) && alignedLikeBuf(buf.data() + static_cast<std::size_t>(s0) * n_t)) {
+      // Gather, transform and solve in c itself: no copy of the whole array and not even a zero fill
+      // (the sweeps write the lines outside the support).
+      const fftw_plan plan = linesPlan(s1 - s0 + 1);
+      copyLines(rhs, s0, s1, c.data());
+      fftw_execute_r2r(plan, first, first);
+      solveTridiagonalsSupported(c.data(), s0, s1);
+      return;
+    }
+    gather(rhs);
+    fftw_execute(fwd_t);
+    solveTransformed();
+    std::copy(buf.begin(), buf.end(), c.begin());
+  }
+
+  void evaluate(const std::vector<double>& c, const std::vector<CellRange>& windows, std::vector<double>& p) {
+    if (c.size() != buf.size()) throw std::invalid_argument("poisson: coefficients have the wrong size");
+    p.resize(buf.size());
+    // Runs of lines that cross a window, merged.
+    std::vector<std::pair<int, int>> runs;
+    for (const CellRange& w : windows) {
+      int s0, s1;
+      if (supportLines(w, s0, s1)) runs.emplace_back(s0, s1);
+    }
+    std::sort(runs.begin(), runs.end());
+    std::vector<std::pair<int, int>> merged;
+    for (const auto& r : runs) {
+      if (!merged.empty() && r.first <= merged.back().second + 1) merged.back().second = std::max(merged.back().second, r.second);
+      else merged.push_back(r);
+    }
+    bool all_aligned = true;
+    for (const auto& r : merged) all_aligned = all_aligned && alignedLikeBuf(buf.data() + static_cast<std::size_t>(r.first) * n_t);
+    if (all_aligned) {
+      std::vector<fftw_plan> plans;  // all of them first: planning may overwrite buf
+      for (const auto& r : merged) plans.push_back(linesPlan(r.second - r.first + 1, false));
+      for (std::size_t k = 0; k < merged.size(); ++k) {
+        const auto& r = merged[k];
+        const std::size_t off = static_cast<std::size_t>(r.first) * n_t, len = static_cast<std::size_t>(r.second - r.first + 1) * n_t;
+        std::copy(c.begin() + static_cast<std::ptrdiff_t>(off), c.begin() + static_cast<std::ptrdiff_t>(off + len), buf.begin() + static_cast<std::ptrdiff_t>(off));
+        fftw_execute_r2r(plans[k], buf.data() + off, buf.data() + off);
+      }
+    } else {
+      std::copy(c.begin(), c.end(), buf.begin());
+      fftw_execute(bwd_t);
+    }
+    const double inv = 1.0 / norm;
+    for (const CellRange& w : windows) {
+      const int i0 = std::max(0, w.i0), i1 = std::min(nx - 1, w.i1), j0 = std::max(0, w.j0), j1 = std::min(ny - 1, w.j1);
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const std::size_t b = axis_t == 0 ? static_cast<std::size_t>(j) * nx + i : static_cast<std::size_t>(i) * ny + j;
+          p[static_cast<std::size_t>(j) * nx + i] = buf[b] * inv;
+        }
+    }
   }
 
   void solve(const std::vector<double>& rhs, std::vector<double>& p) {
@@ -242,32 +406,21 @@ struct FftPoissonSolver::Impl {
   // Only lines that cross the support carry a nonzero rhs, so only they are gathered and transformed.
   void solve(const std::vector<double>& rhs, std::vector<double>& p, const RhsSupport& sup) {
     if (rhs.size() != buf.size()) throw std::invalid_argument("poisson: rhs has the wrong size");
-    const int s0 = std::max(0, axis_t == 0 ? sup.j0 : sup.i0), s1 = std::min(n_s - 1, axis_t == 0 ? sup.j1 : sup.i1);
-    double* first = buf.data() + static_cast<std::size_t>(s0) * n_t;
-    if (transform_both || s1 < s0 || fftw_alignment_of(first) != fftw_alignment_of(buf.data())) {
+    int s0, s1;
+    const bool lines = supportLines(sup, s0, s1);
+    double* first = buf.data() + static_cast<std::size_t>(lines ? s0 : 0) * n_t;
+    if (transform_both || !lines || !alignedLikeBuf(first)) {
       solve(rhs, p);  // no saving to be had (or the line run is not aligned like the planned array)
       return;
     }
-    std::fill(buf.begin(), buf.end(), 0.0);
-    if (axis_t == 0) {
-      std::copy(rhs.begin() + static_cast<std::ptrdiff_t>(s0) * nx, rhs.begin() + static_cast<std::ptrdiff_t>(s1 + 1) * nx,
-                first);
-    } else {
-      for (int i = s0; i <= s1; ++i)
-        for (int j = 0; j < ny; ++j) buf[static_cast<std::size_t>(i) * ny + j] = rhs[static_cast<std::size_t>(j) * nx + i];
-    }
-    fftw_execute_r2r(linesPlan(s1 - s0 + 1), first, first);
+    const fftw_plan plan = linesPlan(s1 - s0 + 1);
+    gatherLines(rhs, s0, s1, buf.data());
+    fftw_execute_r2r(plan, first, first);
     finish(p);
   }
 
   void finish(std::vector<double>& p) {
-    if (transform_both) {
-      fftw_execute(fwd_s);
-      divideEigenvalues();
-      fftw_execute(bwd_s);
-    } else {
-      solveTridiagonals();
-    }
+    solveTransformed();
     fftw_execute(bwd_t);
     scatter(p);
   }
@@ -279,6 +432,14 @@ FftPoissonSolver::~FftPoissonSolver() = default;
 void FftPoissonSolver::solve(const std::vector<double>& rhs, std::vector<double>& p) { impl_->solve(rhs, p); }
 void FftPoissonSolver::solve(const std::vector<double>& rhs, std::vector<double>& p, const RhsSupport& support) {
   impl_->solve(rhs, p, support);
+}
+void FftPoissonSolver::solveCoefficients(const std::vector<double>& rhs, const RhsSupport& support,
+                                         std::vector<double>& coeffs) {
+  impl_->solveCoefficients(rhs, support, coeffs);
+}
+void FftPoissonSolver::evaluate(const std::vector<double>& coeffs, const std::vector<CellRange>& windows,
+                                std::vector<double>& p) const {
+  impl_->evaluate(coeffs, windows, p);
 }
 
 }  // namespace ibmfem

@@ -181,8 +181,10 @@ void parseBodySections(YamlMap& root, Scene& s) {
                       ? IbParams::Scheme::BodyForce
                       : IbParams::Scheme::TwoStage;
     s.ib.second_stage_correction = ib.boolean("correction", true);
-    s.ib.domain = ib.choice("domain", {"global", "small"}, "global") == "small" ? IbParams::Domain::Small
-                                                                              : IbParams::Domain::Global;
+    {
+      const std::string d = ib.choice("domain", {"windowed", "global", "small"}, "windowed");
+      s.ib.domain = d == "small" ? IbParams::Domain::Small : d == "global" ? IbParams::Domain::Global : IbParams::Domain::Windowed;
+    }
     s.ib.margin_cells = ib.integer("margin", 6);
     s.ib.solver = ib.choice("solver", {"cholmod", "fft"}, "cholmod") == "fft" ? PoissonMethod::Fft : PoissonMethod::Cholmod;
     s.ib.digitizer.band_cells = ib.number("band", 4.0);
@@ -301,7 +303,7 @@ void emitBodySections(YAML::Emitter& e, const Scene& s) {
   e << YAML::Key << "ib" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "scheme" << YAML::Value
     << (s.ib.scheme == IbParams::Scheme::BodyForce ? "body_force" : "two_stage") << YAML::Key << "correction" << YAML::Value
     << s.ib.second_stage_correction << YAML::Key << "domain" << YAML::Value
-    << (s.ib.domain == IbParams::Domain::Small ? "small" : "global") << YAML::Key << "margin" << YAML::Value << s.ib.margin_cells << YAML::Key
+    << (s.ib.domain == IbParams::Domain::Small ? "small" : s.ib.domain == IbParams::Domain::Global ? "global" : "windowed") << YAML::Key << "margin" << YAML::Value << s.ib.margin_cells << YAML::Key
     << "solver" << YAML::Value << (s.ib.solver == PoissonMethod::Fft ? "fft" : "cholmod") << YAML::Key << "band"
     << YAML::Value << s.ib.digitizer.band_cells << YAML::Key << "shear" << YAML::Value
     << (s.loads.shear == RetrievalParams::Shear::Cell ? "cell" : "probe") << YAML::Key << "probe" << YAML::Value

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "ibmfem/core/simulation.h"
 
 #include <cmath>
@@ -85,6 +86,8 @@ Simulation::Simulation(const Scene& scene) : scene_(scene), fluid_(scene.grid, s
   applyInitialCondition(scene_.initial, fluid_);
   if (!bodies_.empty()) {
     ib_ = std::make_unique<ImmersedBoundary>(scene_.grid, scene_.ib);
+    const auto rc = scene_.grid.cellOf(scene_.pressure_reference);  // the retrieval reads p_ref there
+    ib_->setReferenceCell(std::clamp(rc[0], 0, scene_.grid.nx - 1), std::clamp(rc[1], 0, scene_.grid.ny - 1));
     digitize();
     ib_->average(fluid_);  // the start field already respects the bodies
     fluid_.refreshGhosts();
@@ -132,7 +135,7 @@ double Simulation::chooseDt() const {
 }
 
 void Simulation::checkHealth(double dt) {
-  diag_ = fluid_.diagnose(dt);
+  diag_ = fluid_.diagnose(dt, ib_ ? ib_->pendingCells() : nullptr);
   if (ib_ && !scene_.ib.second_stage_correction && scene_.ib.scheme == IbParams::Scheme::TwoStage)
     diag_.max_divergence = projected_divergence_;
   if (!diag_.finite) throw SimulationDiverged(step_, time(), "non-finite velocity or pressure (the flow blew up)");
@@ -146,6 +149,15 @@ void Simulation::checkHealth(double dt) {
   const double rel_div = diag_.max_divergence * dt;
   if (rel_div > 1e-8)
     throw SimulationDiverged(step_, time(), "projection lost continuity: max |div u| dt = " + fmt(rel_div) + " > 1e-8");
+}
+
+void Simulation::flowFields(VelocityField& u, Field& p) const {
+  if (ib_) {
+    ib_->completeFields(fluid_, u, p);
+  } else {
+    u = fluid_.velocity();
+    p = fluid_.pressure();
+  }
 }
 
 bool Simulation::outputDue() const {

@@ -115,6 +115,7 @@ void Simulation::setInterfaceState(const Eigen::VectorXd& s) {
 void Simulation::stepStrong(double dt) {
   if (ib_) moveBodies(time() + dt);
   fluid_.saveState(saved_fluid_);
+  if (ib_) saved_pending_ = ib_->pending();
   std::vector<solid::State> saved_solid(solids_.size());
   for (std::size_t b = 0; b < solids_.size(); ++b)
     if (solids_[b]) saved_solid[b] = solids_[b]->solid().state();
@@ -147,6 +148,7 @@ void Simulation::stepStrong(double dt) {
     last_coupling_iterations_ = it;
     if (rel <= scene_.coupling.tolerance) return;  // solid state and surfaces are those of G(x)
     fluid_.restoreState(saved_fluid_);
+    if (ib_) ib_->setPending(saved_pending_);
     x = x_next;
   }
   throw SimulationDiverged(step_ + 1, time(), "strong coupling did not converge: interface residual " + fmt(rel) +

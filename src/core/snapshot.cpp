@@ -62,14 +62,17 @@ std::string SnapshotWriter::write(const Simulation& sim, double scale) {
   writePng(png, vorticityImage(sim, scale, std::max(1, 800 / sim.fluid().grid().nx)));
   writeRawField(base.string() + "_vorticity.f32", sim.fluid().vorticity());
   const Grid& g = sim.fluid().grid();
+  VelocityField flow_u;
+  Field flow_p;
+  sim.flowFields(flow_u, flow_p);  // u3, p2 on the whole grid (the vorticity does not depend on it)
   std::vector<double> p(g.cells());
   for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i) p[static_cast<std::size_t>(j) * g.nx + i] = sim.fluid().pressure()(i, j);
+    for (int i = 0; i < g.nx; ++i) p[static_cast<std::size_t>(j) * g.nx + i] = flow_p(i, j);
   writeRawField(base.string() + "_pressure.f32", p);
   // Velocity at the cell centres (mean of the two faces of each cell), for wake profiles such as the
   // recirculation length behind a cylinder (scripts/forces.py wake).
   for (int a = 0; a < 2; ++a) {
-    const Field& u = sim.fluid().velocity()[a];
+    const Field& u = flow_u[a];
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i)
         p[static_cast<std::size_t>(j) * g.nx + i] = 0.5 * (u(i, j) + (a == 0 ? u(i + 1, j) : u(i, j + 1)));

@@ -77,9 +77,7 @@ inline SignalStats signalStats(const std::vector<double>& t, const std::vector<d
 
 /// Recirculation length [m] behind a circle of diameter D at `centre`: first sign change of the
 /// centre-line u from < 0 to >= 0 downstream of the rear point, measured from that point.
-inline double recirculationLength(const FluidSolver& f, const Vec2& centre, double diameter) {
-  const Grid& g = f.grid();
-  const Field& u = f.velocity()[0];
+inline double recirculationLength(const Grid& g, const Field& u, const Vec2& centre, double diameter) {
   // u-faces sit at cell-centre heights: interpolate between the two rows around y = centre.y.
   const double s = (centre.y() - g.y0) / g.dy - 0.5;
   const int j = static_cast<int>(std::floor(s));
@@ -98,6 +96,13 @@ inline double recirculationLength(const FluidSolver& f, const Vec2& centre, doub
     prev_u = ui;
   }
   return 0.0;
+}
+/// The same on the simulation's complete u3 (Simulation::flowFields).
+inline double recirculationLength(const Simulation& sim, const Vec2& centre, double diameter) {
+  VelocityField u;
+  Field p;
+  sim.flowFields(u, p);
+  return recirculationLength(sim.fluid().grid(), u[0], centre, diameter);
 }
 
 /// A reference band [lo, hi] from test/data/ib_references.yaml, e.g. band("cylinder_re100", "cd_mean").
@@ -141,10 +146,8 @@ inline double relativeDivergence(const FluidSolver& f) {
 /// momentum balance over its sides: F_x = -sum over the sides of (rho u (u.n) + p n_x - tau_xj n_j) dS,
 /// with cell-centred values and central gradients, trapezoidal along the sides [N/m]. It does not
 /// touch the surface retrieval, so it checks it (for a steady flow; the sides must lie in the fluid).
-inline double controlVolumeForceX(const FluidSolver& f, const Vec2& c, double a) {
+inline double controlVolumeForceX(const FluidSolver& f, const VelocityField& u, const Field& p, const Vec2& c, double a) {
   const Grid& g = f.grid();
-  const VelocityField& u = f.velocity();
-  const Field& p = f.pressure();
   const double rho = f.params().rho, mu = rho * f.params().nu;
   auto uc = [&](int i, int j) { return 0.5 * (u[0](i, j) + u[0](i + 1, j)); };
   auto vc = [&](int i, int j) { return 0.5 * (u[1](i, j) + u[1](i, j + 1)); };
@@ -170,6 +173,16 @@ inline double controlVolumeForceX(const FluidSolver& f, const Vec2& c, double a)
     }
   }
   return fx;
+}
+inline double controlVolumeForceX(const FluidSolver& f, const Vec2& c, double a) {
+  return controlVolumeForceX(f, f.velocity(), f.pressure(), c, a);
+}
+/// The same on the simulation's complete fields u3, p2 (Simulation::flowFields).
+inline double controlVolumeForceX(const Simulation& sim, const Vec2& c, double a) {
+  VelocityField u;
+  Field p;
+  sim.flowFields(u, p);
+  return controlVolumeForceX(sim.fluid(), u, p, c, a);
 }
 
 }  // namespace test

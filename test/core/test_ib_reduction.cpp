@@ -88,7 +88,7 @@ TEST(IbReduction, PythonMomentumBalanceAgreesWithTheHelper) {
     const auto at = out.find(key);
     ASSERT_NE(at, std::string::npos) << out;
     const double cd_py = std::stod(out.substr(at + std::string(key).size()));
-    const double cd_cpp = 2.0 * test::controlVolumeForceX(sim.fluid(), Vec2(0, 0), a);
+    const double cd_cpp = 2.0 * test::controlVolumeForceX(sim, Vec2(0, 0), a);
     std::printf("  box %.1f D: Cd python %.4f, C++ %.4f\n", a, cd_py, cd_cpp);
     EXPECT_NEAR(cd_py, cd_cpp, 0.01 * cd_cpp) << a;
     ++found;

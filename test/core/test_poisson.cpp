@@ -149,6 +149,47 @@ TEST(Poisson, SupportedRhsGivesTheFullSolution) {
     }
 }
 
+// The windowed correction's path: coefficients for a supported rhs, values on a few windows only. The
+// coefficient array starts out as NaN, so a sweep that read a line it should only write would show.
+TEST(Poisson, CoefficientsOnWindowsGiveTheFullSolution) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nx = 40, ny = 30;
+  const std::vector<CellRange> windows{{3, 17, 2, 25}, {0, 0, 15, 15}, {36, 45, -2, 4}};
+  for (const PoissonBoundary& bc : allCombinations())
+    for (const RhsSupport sup : {RhsSupport{5, 12, 3, 20}, RhsSupport{0, 39, 29, 29}, RhsSupport{20, 39, 0, 29}}) {
+      std::vector<double> r(nx * ny, 0.0), full, coeffs(nx * ny, std::nan("")), part;
+      double mean = 0;
+      int count = 0;
+      for (int j = sup.j0; j <= sup.j1; ++j)
+        for (int i = sup.i0; i <= sup.i1; ++i) {
+          mean += (r[j * nx + i] = u(rng));
+          ++count;
+        }
+      if (bc.singular())
+        for (int j = sup.j0; j <= sup.j1; ++j)
+          for (int i = sup.i0; i <= sup.i1; ++i) r[j * nx + i] -= mean / count;
+      FftPoissonSolver f(nx, ny, 0.025, 0.03, bc, 1);
+      CholmodPoissonSolver c(nx, ny, 0.025, 0.03, bc);
+      f.solve(r, full);
+      SCOPED_TRACE(bc.describe() + " support i " + std::to_string(sup.i0) + ".." + std::to_string(sup.i1));
+      for (PoissonSolver* s : {static_cast<PoissonSolver*>(&f), static_cast<PoissonSolver*>(&c)}) {
+        s->solveCoefficients(r, sup, coeffs);
+        s->evaluate(coeffs, windows, part);
+        double diff = 0, scale = 0;
+        int checked = 0;
+        for (const CellRange& w : windows)
+          for (int j = std::max(0, w.j0); j <= std::min(ny - 1, w.j1); ++j)
+            for (int i = std::max(0, w.i0); i <= std::min(nx - 1, w.i1); ++i, ++checked) {
+              diff = std::max(diff, std::abs(part[j * nx + i] - full[j * nx + i]));
+              scale = std::max(scale, std::abs(full[j * nx + i]));
+            }
+        EXPECT_EQ(checked, 15 * 24 + 1 + 4 * 5);
+        EXPECT_LT(diff, 1e-10 * scale) << s->name();
+      }
+    }
+}
+
 TEST(Poisson, FftAndCholmodAgreeAndThreadsGiveSameResult) {
   const int nx = 50, ny = 36;
   PoissonBoundary bc;

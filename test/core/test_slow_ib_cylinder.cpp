@@ -28,7 +28,7 @@ TEST(SlowIbCylinder, Re40SteadyDragAndRecirculationLength) {
   ASSERT_EQ(sim.fluid().grid().ny, 800);  // +-20 D
   const test::ForceHistory h = test::runRecording(sim, 50.0, 0.5);
   const test::SignalStats cd = test::signalStats(h.t, h.cd, 40.0, 50.0);
-  const double l_over_d = test::recirculationLength(sim.fluid(), Vec2(0, 0), 1.0);
+  const double l_over_d = test::recirculationLength(sim, Vec2(0, 0), 1.0);
   std::printf("  Re 40, 20 cells/D: Cd %.4f (drift over [40, 50]: %.1e), L/D %.3f, %.0f s wall\n", cd.mean,
               cd.amplitude, l_over_d,
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
@@ -38,7 +38,7 @@ TEST(SlowIbCylinder, Re40SteadyDragAndRecirculationLength) {
   // The loads read at the surface (pressure at the nearest fluid cell, wall shear from the normal probe)
   // against the drag the flow field itself carries: steady momentum balance over boxes of 3 and 6 D.
   for (double a : {1.5, 3.0}) {
-    const double cd_cv = 2.0 * test::controlVolumeForceX(sim.fluid(), Vec2(0, 0), a);  // 1/2 rho U^2 D = 1/2
+    const double cd_cv = 2.0 * test::controlVolumeForceX(sim, Vec2(0, 0), a);  // 1/2 rho U^2 D = 1/2
     std::printf("  momentum balance over |x|, |y| <= %.1f D: Cd %.4f (surface / balance - 1: %+.2f %%)\n", a, cd_cv,
                 100 * (cd.mean / cd_cv - 1));
     EXPECT_NEAR(cd.mean / cd_cv, 1.0, 0.02) << a;

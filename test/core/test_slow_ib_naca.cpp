@@ -28,7 +28,7 @@ TEST(SlowIbNaca, ZeroIncidenceNoLift) {
   // At 40 cells per chord (the thesis's FSI grid) the airfoil is under 5 cells thick: the surface loads
   // read 20-30 % less drag than the flow carries (steady momentum balance over a box of 2 c around the
   // section; at 100 cells per chord the two agree to 1 %, docs/validation.md). Both are bounded here.
-  const double cd_balance = 2.0 * test::controlVolumeForceX(sim.fluid(), Vec2(0.5, 0.0), 1.0);
+  const double cd_balance = 2.0 * test::controlVolumeForceX(sim, Vec2(0.5, 0.0), 1.0);
   std::printf("  momentum balance over 2 c x 2 c: Cd %.4f (surface / balance %.3f)\n", cd_balance, cd.mean / cd_balance);
   EXPECT_GT(cd.mean, 0.13);
   EXPECT_LT(cd.mean, 0.17);

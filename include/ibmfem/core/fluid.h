@@ -71,6 +71,17 @@ class FluidSolver {
     poisson_->solve(rhs, x, support);
   }
 
+  /// Coefficients of the solution of lap(x) = rhs (rhs vanishing outside `support`) in the solver's
+  /// basis, and their values on a few windows of cells (see PoissonSolver::solveCoefficients).
+  void solvePoissonCoefficients(const std::vector<double>& rhs, const RhsSupport& support, std::vector<double>& c) {
+    poisson_->solveCoefficients(rhs, support, c);
+  }
+  void evaluatePoisson(const std::vector<double>& c, const std::vector<CellRange>& windows, std::vector<double>& x) const {
+    poisson_->evaluate(c, windows, x);
+  }
+  /// u -= dt/rho grad(phi) on a velocity field other than the solver's own (whole grid), ghosts refilled.
+  void applyGradient(const Field& phi, double dt, VelocityField& u) const;
+
   /// Ghosts of a cell-centred scalar (pressure, phi) as the pressure sees the boundaries: periodic
   /// wraps or Neumann copies.
   void fillScalarGhosts(Field& f) const;
@@ -83,7 +94,16 @@ class FluidSolver {
   /// Vorticity dv/dx - du/dy at the cell corners, returned interpolated to cell centres (nx*ny, x fastest).
   std::vector<double> vorticity() const;
 
-  FluidDiagnostics diagnose(double dt) const;
+  /// `unchecked`: cells whose divergence is not looked at (the immersed boundary's ramp band, where the
+  /// windowed correction leaves a gradient to the next projection); null checks every cell.
+  struct CellMask {
+    CellRange outer, inner;  ///< cells in outer but not in inner
+    bool contains(int i, int j) const {
+      return i >= outer.i0 && i <= outer.i1 && j >= outer.j0 && j <= outer.j1 &&
+             !(i >= inner.i0 && i <= inner.i1 && j >= inner.j0 && j <= inner.j1);
+    }
+  };
+  FluidDiagnostics diagnose(double dt, const CellMask* unchecked = nullptr) const;
 
   /// Everything a step changes, so that a strongly coupled step can be redone from the same start.
   struct State {

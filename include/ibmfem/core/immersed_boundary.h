@@ -4,10 +4,17 @@
 //   average  : u2 = (1 - alpha) u1 + alpha v_p                                        eq. 2.20
 //   correct  : lap(phi) = rho/dt div(u2) on the small domain around the bodies        eq. 2.21
 //              u3 = u2 - dt/rho grad(phi),  p2 = p1 + phi                             eq. 2.22-2.23
-// The small domain is the bodies' cell box grown by a margin; phi has a homogeneous Neumann condition
-// on its sides and the faces on those sides keep their flux, so div(u3) = 0 inside and the flow
-// outside is untouched (the margin keeps every face with alpha > 0 strictly inside). The operator
-// depends only on the box size, so one factorisation per size is built and reused.
+// Where eq. 2.21 is solved and applied (IbParams::Domain):
+// - small: the thesis's small domain, the bodies' cell box grown by a margin; phi has a homogeneous
+//   Neumann condition on its sides and the faces on those sides keep their flux, so div(u3) = 0 inside
+//   and the flow outside is untouched. One factorisation per box size, reused.
+// - global: phi on the whole grid with the projection's fast solver, applied everywhere.
+// - windowed: the same phi (exact, whole grid), applied as u -= dt/rho grad(chi phi), chi = 1 in a
+//   core around the bodies and ramping to 0 across a band. Near the bodies u3 and p2 are exactly those
+//   of `global`; the rest, grad((1 - chi) phi), is a gradient, which the next projection removes
+//   anyway, so it is left to it (its pressure is kept track of: see correctWindowed). Being a
+//   gradient, it carries no vorticity. The solve keeps phi in the solver's basis and transforms back
+//   only the lines that cross the window, which is what makes it cheap.
 
 #include <map>
 #include <memory>
@@ -26,11 +33,12 @@ struct IbParams {
   /// u* = u_I + dt f_p with f_p = alpha (v_p - u_I) / dt, then one projection; no second Poisson solve.
   enum class Scheme { TwoStage, BodyForce } scheme = Scheme::TwoStage;
   bool second_stage_correction = true;  ///< false reproduces "fractional step without correction" (§3.1.2)
-  /// Where eq. 2.21 is solved. Small: the thesis's small domain (Fig. 2.3), the bodies' box plus a
-  /// margin, Neumann on its sides. Global: the whole grid with the projection's own fast solver; phi
-  /// then reaches the far field, which the small domain's walls cut off (docs/validation.md shows what
-  /// that does to the forces).
-  enum class Domain { Small, Global } domain = Domain::Global;
+  /// Where eq. 2.21 is solved and applied. Small: the thesis's small domain (Fig. 2.3), the bodies' box
+  /// plus a margin, Neumann on its sides. Global: the whole grid with the projection's own fast solver;
+  /// phi then reaches the far field, which the small domain's walls cut off (docs/validation.md shows
+  /// what that does to the forces). Windowed: phi as for Global, applied in full only near the bodies,
+  /// the rest left to the next projection (see the file comment); the default.
+  enum class Domain { Small, Global, Windowed } domain = Domain::Windowed;
   int margin_cells = 6;                 ///< small-domain margin around the bodies' cell box [cells]
   PoissonMethod solver = PoissonMethod::Cholmod;  ///< small-domain Poisson solver
   DigitizerParams digitizer;
@@ -59,8 +67,31 @@ class ImmersedBoundary {
   long digitizeCount() const { return digitize_count_; }
   /// eq. 2.20 on every face with alpha > 0.
   void average(FluidSolver& fluid) const;
-  /// eq. 2.21-2.23 on the small domain (no-op when the correction is switched off).
+  /// eq. 2.21-2.23 in the chosen domain (no-op when the correction is switched off).
   void correct(FluidSolver& fluid, double dt);
+
+  /// Cells where the windowed correction leaves part of its gradient pending (the ramp band): their
+  /// divergence is the next projection's to remove. Null unless Domain::Windowed.
+  const FluidSolver::CellMask* pendingCells() const { return pending_.active() && !pending_.whole ? &mask_ : nullptr; }
+  /// The cell where the free-stream pressure is read: the windowed correction keeps p2 exact there too.
+  void setReferenceCell(int i, int j) { ref_i_ = i; ref_j_ = j; }
+  /// u3 and p2 of the last step on the whole grid: the fluid's fields plus what the windowed
+  /// correction left pending (a copy of the fluid's fields for the other domains).
+  void completeFields(const FluidSolver& fluid, VelocityField& u, Field& p) const;
+
+  /// The part of the windowed correction still pending in the fluid's fields, for a strongly coupled
+  /// step that redoes the fluid step from saved state.
+  struct Pending {
+    std::vector<double> coeffs;  ///< phi in the fluid's Poisson basis (empty: nothing pending)
+    std::vector<double> values;  ///< phi on the window and the reference cell (nx*ny, x fastest)
+    CellRange core{0, -1, 0, -1}, window{0, -1, 0, -1};
+    bool whole = false;          ///< window is the whole grid, chi = 1 everywhere
+    double dt = 0.0;
+    bool active() const { return !coeffs.empty(); }
+    double chi(int i, int j) const;  ///< 1 in the core, 0 on the window's outer ring and outside
+  };
+  const Pending& pending() const { return pending_; }
+  void setPending(const Pending& p) { pending_ = p; }
 
   /// Solid fraction at cell centres (dense), for pressure retrieval and pictures.
   const Field& centreFraction() const { return alpha_centre_; }
@@ -74,6 +105,8 @@ class ImmersedBoundary {
   bool sameSurfaces(const std::vector<BodySurface>& bodies) const;
   void correctSmall(FluidSolver& fluid, double dt);
   void correctGlobal(FluidSolver& fluid, double dt);
+  void correctWindowed(FluidSolver& fluid, double dt);
+  void placeWindow(Pending& w, const FluidSolver& fluid) const;
 
   Grid grid_;
   IbParams params_;
@@ -91,7 +124,13 @@ class ImmersedBoundary {
   std::array<Field, 2> acc_alpha_, acc_vp_;
   IndexBox box_;
   Field phi_;
-  std::vector<double> rhs_, sol_;
+  std::vector<double> rhs_, sol_, sol_prev_;
+  std::vector<double> rhs_windowed_;  // zero outside the box (only the last box is cleared each step)
+  IndexBox rhs_box_;
+  Pending pending_, previous_;  // windowed: this step's and the last step's phi
+  CellRange phi_filled_{0, -1, 0, -1};  // where phi_ is nonzero (windowed)
+  FluidSolver::CellMask mask_;
+  int ref_i_ = 0, ref_j_ = 0;
   std::map<std::pair<int, int>, std::unique_ptr<PoissonSolver>> solvers_;
   // The surfaces of the last digitize() (positions, velocities), to skip it for unchanged bodies.
   std::vector<std::vector<Vec2>> last_x_, last_v_;

@@ -57,6 +57,10 @@ class Simulation {
   const Scene& scene() const { return scene_; }
   FluidSolver& fluid() { return fluid_; }
   const FluidSolver& fluid() const { return fluid_; }
+  /// The flow of the last step as the thesis's algorithm leaves it (u3, p2) on the whole grid. The
+  /// windowed correction (the default) keeps it exact only near the bodies in fluid() and leaves the
+  /// rest to the next projection; this adds it back. For output and checks, not for every step.
+  void flowFields(VelocityField& u, Field& p) const;
 
   double time() const { return fluid_.time(); }
   long stepCount() const { return step_; }
@@ -126,6 +130,7 @@ class Simulation {
   std::vector<std::unique_ptr<ElasticMember>> solids_;  ///< null for rigid bodies
   std::vector<std::string> warnings_;
   FluidSolver::State saved_fluid_;
+  ImmersedBoundary::Pending saved_pending_;
   long step_ = 0;
   double last_dt_ = 0.0;
   double projected_divergence_ = 0.0;
