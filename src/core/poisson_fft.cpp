@@ -173,66 +173,35 @@ struct FftPoissonSolver::Impl {
       for (int i = 0; i < nx; ++i) p[static_cast<std::size_t>(j) * nx + i] = buf[static_cast<std::size_t>(i) * ny + j] * inv;
   }
 
-  /// Thomas sweeps on x (laid out like buf), vectorised across wavenumbers; each thread owns a
-  /// contiguous block of m.
-  void solveTridiagonals(double* xs) {
-    if (pinned_mode >= 0) {  // consistent rhs for the singular mode: zero mean, and x[0] pinned
+  /// The singular mode's column (lambda = 0 with Neumann at both ends of s): a consistent rhs (zero
+  /// mean), x[0] pinned, and the zero-mean solution returned. x: the column, lines outside s0..s1 zero.
+  void solvePinnedColumn(std::vector<double>& x) const {
+    auto removeMean = [&] {
       double mean = 0.0;
-      for (int s = 0; s < n_s; ++s) mean += xs[static_cast<std::size_t>(s) * n_t + pinned_mode];
+      for (double v : x) mean += v;
       mean /= n_s;
-      for (int s = 0; s < n_s; ++s) xs[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
-      xs[pinned_mode] = 0.0;
-    }
-#pragma omp parallel num_threads(threads)
-    {
-      const int nth = omp_get_num_threads(), id = omp_get_thread_num();
-      const int m0 = static_cast<int>(static_cast<long>(n_t) * id / nth);
-      const int m1 = static_cast<int>(static_cast<long>(n_t) * (id + 1) / nth);
-      double* x = xs;
-      const double* c = cp.data();
-      const double* inv = inv_den.data();
-      for (int m = m0; m < m1; ++m) x[m] *= inv[m];
-      for (int s = 1; s < n_s; ++s) {
-        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r - n_t;
-#pragma omp simd
-        for (int m = m0; m < m1; ++m) x[r + m] = (x[r + m] - off * x[q + m]) * inv[r + m];
-      }
-      for (int s = n_s - 2; s >= 0; --s) {
-        const std::size_t r = static_cast<std::size_t>(s) * n_t, q = r + n_t;
-#pragma omp simd
-        for (int m = m0; m < m1; ++m) x[r + m] -= c[r + m] * x[q + m];
-      }
-    }
-    if (pinned_mode >= 0) {  // return the zero-mean solution
-      double mean = 0.0;
-      for (int s = 0; s < n_s; ++s) mean += xs[static_cast<std::size_t>(s) * n_t + pinned_mode];
-      mean /= n_s;
-      for (int s = 0; s < n_s; ++s) xs[static_cast<std::size_t>(s) * n_t + pinned_mode] -= mean;
-    }
+      for (double& v : x) v -= mean;
+    };
+    removeMean();
+    x[0] = 0.0;
+    const std::size_t m = pinned_mode;
+    x[0] *= inv_den[m];
+    for (int s = 1; s < n_s; ++s) x[s] = (x[s] - off * x[s - 1]) * inv_den[s * n_t + m];
+    for (int s = n_s - 2; s >= 0; --s) x[s] -= cp[s * n_t + m] * x[s + 1];
+    removeMean();
   }
 
-  /// The same for a rhs whose lines outside s0..s1 are zero and are not even read (nor need to be
-  /// set): the sweeps write them without reading.
-  void solveTridiagonalsSupported(double* xs, int s0, int s1) {
-    // The pinned mode's mean couples all lines: solve that one column in full on its own, then put it
-    // back over what the sweeps below leave in it.
+  /// Thomas sweeps on xs (laid out like buf), vectorised across wavenumbers; each thread owns a
+  /// contiguous block of m. The rhs lines outside s0..s1 are taken as zero and are not even read (nor
+  /// need to be set): the sweeps write them without reading.
+  void solveTridiagonals(double* xs, int s0, int s1) {
+    // The pinned mode's mean couples all lines: solve that one column on its own, then put it back
+    // over what the sweeps below leave in it.
     std::vector<double> pinned;
     if (pinned_mode >= 0) {
       pinned.resize(n_s);
       for (int s = 0; s < n_s; ++s) pinned[s] = s >= s0 && s <= s1 ? xs[static_cast<std::size_t>(s) * n_t + pinned_mode] : 0.0;
-      double mean = 0.0;
-      for (double v : pinned) mean += v;
-      mean /= n_s;
-      for (double& v : pinned) v -= mean;
-      pinned[0] = 0.0;
-      const std::size_t m = pinned_mode;
-      pinned[0] *= inv_den[m];
-      for (int s = 1; s < n_s; ++s) pinned[s] = (pinned[s] - off * pinned[s - 1]) * inv_den[s * n_t + m];
-      for (int s = n_s - 2; s >= 0; --s) pinned[s] -= cp[s * n_t + m] * pinned[s + 1];
-      mean = 0.0;
-      for (double v : pinned) mean += v;
-      mean /= n_s;
-      for (double& v : pinned) v -= mean;
+      solvePinnedColumn(pinned);
     }
 #pragma omp parallel num_threads(threads)
     {
@@ -329,7 +298,7 @@ struct FftPoissonSolver::Impl {
       divideEigenvalues();
       fftw_execute(bwd_s);
     } else {
-      solveTridiagonals(buf.data());
+      solveTridiagonals(buf.data(), 0, n_s - 1);
     }
   }
 
@@ -345,7 +314,7 @@ struct FftPoissonSolver::Impl {
       const fftw_plan plan = linesPlan(s1 - s0 + 1);
       copyLines(rhs, s0, s1, c.data());
       fftw_execute_r2r(plan, first, first);
-      solveTridiagonalsSupported(c.data(), s0, s1);
+      solveTridiagonals(c.data(), s0, s1);
       return;
     }
     gather(rhs);

@@ -84,9 +84,14 @@ TEST(Scene, BadImmersedBoundaryOptionsAreNamed) {
   expectRejected(kGood + "ib: {shear: wall}\n", "ib.shear", "'wall' is not one of");
   expectRejected(kGood + "ib: {probe: 10}\n", "ib.probe", "within [0.5, 4] cells");
   expectRejected(kGood + "ib: {margin: 3}\n", "ib.margin", "at least the digitizer band");
-  const Scene s = parseScene(kGood + "ib: {shear: cell, probe: 1.5}\n");
-  EXPECT_EQ(s.loads.shear, RetrievalParams::Shear::Cell);
-  EXPECT_EQ(parseScene(s.toYaml(), "echo").toYaml(), s.toYaml());  // echoed and read back
+  expectRejected(kGood + "ib: {domain: box}\n", "ib.domain", "'box' is not one of");
+  EXPECT_EQ(parseScene(kGood).ib.domain, IbParams::Domain::Windowed);  // the default
+  for (const char* d : {"windowed", "global", "small"}) {
+    const Scene s = parseScene(kGood + "ib: {shear: cell, probe: 1.5, domain: " + d + "}\n");
+    EXPECT_EQ(s.loads.shear, RetrievalParams::Shear::Cell);
+    EXPECT_NE(s.toYaml().find(std::string("domain: ") + d), std::string::npos) << d;
+    EXPECT_EQ(parseScene(s.toYaml(), "echo").toYaml(), s.toYaml());  // echoed and read back
+  }
 }
 
 TEST(Scene, MissingSectionsAndContradictoryTimeKeys) {

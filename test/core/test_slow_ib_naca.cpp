@@ -3,7 +3,7 @@
 //   0 deg: no lift (symmetric); drag in a band, and 70-90 % of the momentum-balance drag of the flow.
 //   -5 deg: steady down-force (no shedding at this Re and incidence; the thesis's Table 4.3 reports a
 //   1.136 Hz Cl oscillation for this case, docs/validation.md explains why we disagree), and the
-//   small-domain correction overshoots the global one, as for the cylinder.
+//   small-domain correction overshoots the windowed (default) one, as for the cylinder.
 #include <gtest/gtest.h>
 
 #include "ib_test_utils.h"
@@ -39,9 +39,9 @@ TEST(SlowIbNaca, ZeroIncidenceNoLift) {
 TEST(SlowIbNaca, MinusFiveDegreesSteadyDownForce) {
   double cl_mean[2] = {0, 0};
   int k = 0;
-  for (const char* dom : {"global", "small"}) {
+  for (const char* dom : {"windowed", "small"}) {
     Scene s = naca("naca0012_re500_m5_rigid");
-    s.ib.domain = std::string(dom) == "small" ? IbParams::Domain::Small : IbParams::Domain::Global;
+    s.ib.domain = std::string(dom) == "small" ? IbParams::Domain::Small : IbParams::Domain::Windowed;
     Simulation sim(s);
     const test::ForceHistory h = test::runRecording(sim, 12.0, 0.03);
     const test::SignalStats cl = test::signalStats(h.t, h.cl, 8.0, 12.0);
