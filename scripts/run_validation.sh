@@ -8,6 +8,7 @@
 #        naca_val (the §3.1.1 domain, the same six variants)
 #        windowed (the default windowed correction against the global one: Re 40 and Re 100 at
 #        20 cells/D on +-20 D, NACA 0012 at -5 deg in the §4.1 domain, Δt 0.003 and 0.0015)
+#        naca_dt (NACA 0012 at -5 deg in the §4.1 domain at Δt 0.006, 0.003, 0.0015, 0.00075)
 # The cylinder resolutions are made from the shipped 20-cells-per-D scenes by changing grid.cells.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -65,6 +66,12 @@ for c in "${cases[@]}"; do
           "$scenes/naca0012_re500_m5_rigid.yaml" > "$out/scenes/naca_m5_${d}_$dt.yaml"
         one "$out/scenes/naca_m5_${d}_$dt.yaml" "naca_m5_${d}_$dt" 30
       done; done ;;
+    naca_dt)
+      for dt in 0.006 0.003 0.0015 0.00075; do
+        sed -e "s/^name: .*/name: naca_m5_dt_$dt/" -e "s/dt: 0.003/dt: $dt/" \
+          "$scenes/naca0012_re500_m5_rigid.yaml" > "$out/scenes/naca_m5_dt_$dt.yaml"
+        one "$out/scenes/naca_m5_dt_$dt.yaml" "naca_m5_dt_$dt" 30
+      done ;;
     naca_val)
       for a in 0 m5; do for v in "" _small _nocorr; do
         one "$scenes/naca0012_validation_$a$v.yaml" "naca0012_validation_$a$v" 20; done; done ;;

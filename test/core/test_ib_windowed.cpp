@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "ib_test_utils.h"
+#include "scene_test_utils.h"
 #include "ibmfem/core/stencils.h"
 
 using namespace ibmfem;
@@ -140,4 +143,32 @@ TEST(IbWindowed, WindowAcrossAPeriodicSideFallsBackToGlobal) {
     cd[m++] = sim.coefficientsOf(0).cd;
   }
   EXPECT_NEAR(cd[1], cd[0], 1e-12 * std::abs(cd[0]));
+}
+
+// A strongly coupled step redoes the fluid step from saved state; the pending correction is saved and
+// restored with it. The light flap behind a cylinder (sub-iterating) follows the global correction's
+// run. (This does not isolate the restore: without it the tip deflection changed by 0.13 %, which
+// this band also admits.)
+TEST(IbWindowed, StrongCouplingAgreesWithTheGlobalCorrection) {
+  std::ifstream in(std::string(IBMFEM_SCENES) + "/flap_behind_cylinder.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string light = test::replaced(text.str(), "density: 10.0", "density: 0.2");  // as in test_fsi
+  light = test::replaced(light, "youngs_modulus: 2.0e4", "youngs_modulus: 2.0e3");
+  light = test::replaced(light, "tolerance: 1.0e-5", "tolerance: 1.0e-6");
+  double tip[2];
+  int m = 0;
+  for (IbParams::Domain d : {IbParams::Domain::Global, IbParams::Domain::Windowed}) {
+    Scene s = parseScene(light, "flap");
+    s.ib.domain = d;
+    Simulation sim(s);
+    int max_iter = 0;
+    sim.run(1.0, 150, nullptr, [&] { max_iter = std::max(max_iter, sim.lastCouplingIterations()); });
+    EXPECT_GT(max_iter, 1);  // it did sub-iterate
+    tip[m++] = sim.solidView(1).tracked_displacements[0].x();  // the flap bends downstream
+  }
+  std::printf("  flap tip x after 150 strong steps: global %.6e, windowed %.6e m\n", tip[0], tip[1]);
+  // The same run coupled explicitly (no sub-iterations) differs by +0.17 %: the window fills the
+  // channel's height and its upstream half, so the pending gradient meets the wake downstream.
+  EXPECT_NEAR(tip[1], tip[0], 5e-3 * std::abs(tip[0]));
 }
