@@ -108,9 +108,13 @@ void ImmersedBoundary::correctWindowed(FluidSolver& fluid, double dt) {
   phi_filled_ = win;
   fluid.fillScalarGhosts(phi_);
   fluid.correctVelocity(phi_, dt, win.i0, win.j0, win.i1, win.j1);  // eq. 2.22 with chi phi
-  // The ramp band, less the core's outermost ring (its outer faces see chi < 1), is left unchecked.
-  mask_.outer = win;
-  mask_.inner = grown(pending_.core, -1);
+}
+
+bool ImmersedBoundary::pendingCells(FluidSolver::CellMask& mask) const {
+  if (!pending_.active() || pending_.whole) return false;
+  mask.outer = pending_.window;
+  mask.inner = grown(pending_.core, -1);
+  return true;
 }
 
 void ImmersedBoundary::completeFields(const FluidSolver& fluid, VelocityField& u, Field& p) const {

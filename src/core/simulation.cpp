@@ -135,7 +135,8 @@ double Simulation::chooseDt() const {
 }
 
 void Simulation::checkHealth(double dt) {
-  diag_ = fluid_.diagnose(dt, ib_ ? ib_->pendingCells() : nullptr);
+  FluidSolver::CellMask pending;
+  diag_ = fluid_.diagnose(dt, ib_ && ib_->pendingCells(pending) ? &pending : nullptr);
   if (ib_ && !scene_.ib.second_stage_correction && scene_.ib.scheme == IbParams::Scheme::TwoStage)
     diag_.max_divergence = projected_divergence_;
   if (!diag_.finite) throw SimulationDiverged(step_, time(), "non-finite velocity or pressure (the flow blew up)");

@@ -70,9 +70,10 @@ class ImmersedBoundary {
   /// eq. 2.21-2.23 in the chosen domain (no-op when the correction is switched off).
   void correct(FluidSolver& fluid, double dt);
 
-  /// Cells where the windowed correction leaves part of its gradient pending (the ramp band): their
-  /// divergence is the next projection's to remove. Null unless Domain::Windowed.
-  const FluidSolver::CellMask* pendingCells() const { return pending_.active() && !pending_.whole ? &mask_ : nullptr; }
+  /// Cells where the windowed correction leaves part of its gradient pending (the ramp band, less the
+  /// core's outermost ring, whose outer faces see chi < 1): their divergence is the next projection's
+  /// to remove. False when nothing is pending (other domains, or a window that is the whole grid).
+  bool pendingCells(FluidSolver::CellMask& mask) const;
   /// The cell where the free-stream pressure is read: the windowed correction keeps p2 exact there too.
   void setReferenceCell(int i, int j) { ref_i_ = i; ref_j_ = j; }
   /// u3 and p2 of the last step on the whole grid: the fluid's fields plus what the windowed
@@ -129,7 +130,6 @@ class ImmersedBoundary {
   IndexBox rhs_box_;
   Pending pending_, previous_;  // windowed: this step's and the last step's phi
   CellRange phi_filled_{0, -1, 0, -1};  // where phi_ is nonzero (windowed)
-  FluidSolver::CellMask mask_;
   int ref_i_ = 0, ref_j_ = 0;
   std::map<std::pair<int, int>, std::unique_ptr<PoissonSolver>> solvers_;
   // The surfaces of the last digitize() (positions, velocities), to skip it for unchanged bodies.
