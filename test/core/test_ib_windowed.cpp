@@ -145,6 +145,38 @@ TEST(IbWindowed, WindowAcrossAPeriodicSideFallsBackToGlobal) {
   EXPECT_NEAR(cd[1], cd[0], 1e-12 * std::abs(cd[0]));
 }
 
+// What a strongly coupled step relies on: the fluid state and the pending correction together fix
+// the next step. Restored together, the step is repeated exactly; with the fluid state alone, the
+// pressure it completes to is not the same.
+TEST(IbWindowed, PendingCorrectionIsPartOfTheStepState) {
+  Simulation sim(coarseCylinder(IbParams::Domain::Windowed));
+  for (int k = 0; k < 5; ++k) sim.step();
+  FluidSolver::State fluid;
+  sim.fluid().saveState(fluid);
+  const ImmersedBoundary::Pending pending = sim.immersedBoundary()->pending();
+  ASSERT_TRUE(pending.active());
+  auto stepAndComplete = [&](Field& p) {
+    sim.step();
+    VelocityField u;
+    sim.flowFields(u, p);
+    return sim.coefficientsOf(0).cd;
+  };
+  Field p1, p2, p3;
+  const double cd1 = stepAndComplete(p1);
+  sim.fluid().restoreState(fluid);
+  sim.immersedBoundary()->setPending(pending);
+  const double cd2 = stepAndComplete(p2);
+  sim.fluid().restoreState(fluid);  // the pending part left as the repeated step made it
+  stepAndComplete(p3);
+  const Grid& g = sim.fluid().grid();
+  double scale;
+  EXPECT_EQ(maxAbsDiff(p2, p1, g, scale), 0.0);
+  EXPECT_EQ(cd2, cd1);
+  const double without = maxAbsDiff(p3, p1, g, scale);
+  std::printf("  completed pressure, step repeated without the pending part: off by %.2e of max |p|\n", without / scale);
+  EXPECT_GT(without, 1e-6 * scale);
+}
+
 // A strongly coupled step redoes the fluid step from saved state; the pending correction is saved and
 // restored with it. The light flap behind a cylinder (sub-iterating) follows the global correction's
 // run. (This does not isolate the restore: without it the tip deflection changed by 0.13 %, which

@@ -70,6 +70,7 @@ class Simulation {
   const std::vector<Body>& bodies() const { return bodies_; }
   /// Null when the scene has no body.
   const ImmersedBoundary* immersedBoundary() const { return ib_.get(); }
+  ImmersedBoundary* immersedBoundary() { return ib_.get(); }
   /// Surface loads and integrated forces of each body after the last step.
   const std::vector<SurfaceLoads>& loads() const { return loads_; }
   const std::vector<BodyForces>& forces() const { return forces_; }
