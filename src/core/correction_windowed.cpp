@@ -14,7 +14,6 @@
 #include <cmath>
 
 #include "ibmfem/core/immersed_boundary.h"
-#include "ibmfem/core/stencils.h"
 
 namespace ibmfem {
 
@@ -35,6 +34,13 @@ double ramp(int d) {
     return t;
   }();
   return d <= 0 ? 1.0 : d >= kRampCells ? 0.0 : table[d];
+}
+// eq. 2.23 in windowed form, p2 - p1' at one cell: this step's phi less the share of the last step's
+// that its pending gradient put into the projected pressure (see the file comment). previous: null
+// when nothing was pending.
+double pressureIncrement(double phi_now, double phi_prev, double r, const ImmersedBoundary::Pending* previous, int i,
+                         int j) {
+  return phi_now - (previous ? r * (1.0 - previous->chi(i, j)) * phi_prev : 0.0);
 }
 bool sameRange(const CellRange& a, const CellRange& b) { return a.i0 == b.i0 && a.i1 == b.i1 && a.j0 == b.j0 && a.j1 == b.j1; }
 }  // namespace
@@ -70,13 +76,8 @@ void ImmersedBoundary::correctWindowed(FluidSolver& fluid, double dt) {
   rhs_windowed_.resize(static_cast<std::size_t>(g.cells()), 0.0);
   for (int j = rhs_box_.j0; j <= rhs_box_.j1; ++j)
     for (int i = rhs_box_.i0; i <= rhs_box_.i1; ++i) rhs_windowed_[static_cast<std::size_t>(j) * g.nx + i] = 0.0;
-  const StencilView v(g, fluid.velocity());
-  const double scale = fluid.params().rho / dt;
-  for (int j = box_.j0; j <= box_.j1; ++j)
-    for (int i = box_.i0; i <= box_.i1; ++i)
-      rhs_windowed_[static_cast<std::size_t>(j) * g.nx + i] = scale * divergence(v, g.idx(i, j));  // eq. 2.21
   rhs_box_ = box_;
-  fluid.solvePoissonCoefficients(rhs_windowed_, RhsSupport{box_.i0, box_.i1, box_.j0, box_.j1}, pending_.coeffs);
+  fluid.solvePoissonCoefficients(rhs_windowed_, fillSource(fluid, dt, rhs_windowed_), pending_.coeffs);
   pending_.dt = dt;
   placeWindow(pending_, fluid);
   const CellRange& win = pending_.window;
@@ -94,8 +95,7 @@ void ImmersedBoundary::correctWindowed(FluidSolver& fluid, double dt) {
   Field& p = fluid.pressure();
   auto setPressure = [&](int i, int j) {
     const std::size_t k = static_cast<std::size_t>(j) * g.nx + i;
-    const double pending_p = prev ? r * (1.0 - previous_.chi(i, j)) * phi_prev[k] : 0.0;
-    p(i, j) += phi_now[k] - pending_p;  // eq. 2.23, with the projection's share of the last step's phi removed
+    p(i, j) += pressureIncrement(phi_now[k], prev ? phi_prev[k] : 0.0, r, prev ? &previous_ : nullptr, i, j);
   };
   for (int j = phi_filled_.j0; j <= phi_filled_.j1; ++j)
     for (int i = phi_filled_.i0; i <= phi_filled_.i1; ++i) phi_(i, j) = 0.0;
@@ -135,7 +135,7 @@ void ImmersedBoundary::completeFields(const FluidSolver& fluid, VelocityField& u
       rest(i, j) = (1.0 - pending_.chi(i, j)) * phi[k];
       // The window and the reference cell already hold p2.
       if (inside(pending_.window, i, j) || (i == ref_i_ && j == ref_j_)) continue;
-      p(i, j) += phi[k] - (prev ? r * (1.0 - previous_.chi(i, j)) * phi_prev[k] : 0.0);  // eq. 2.23
+      p(i, j) += pressureIncrement(phi[k], prev ? phi_prev[k] : 0.0, r, prev ? &previous_ : nullptr, i, j);
     }
   fluid.fillScalarGhosts(rest);
   fluid.applyGradient(rest, pending_.dt, u);  // eq. 2.22, the far part

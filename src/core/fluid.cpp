@@ -127,22 +127,15 @@ void FluidSolver::fillScalarGhosts(Field& f) const {
 }
 
 void FluidSolver::applyGradient(const Field& phi, double dt, VelocityField& u) const {
-  const Grid& g = grid_;
-  const double f = dt / params_.rho;
-  for (int a = 0; a < 2; ++a) {
-    int i0, i1, j0, j1;
-    unknownRange(a, i0, i1, j0, j1);
-    const int s = g.step(a);
-    const double inv_h = 1.0 / g.h(a);
-    double* ua = u[a].data();
-    const double* ph = phi.data();
-    for (int j = j0; j <= j1; ++j)
-      for (int k = g.idx(i0, j), k1 = g.idx(i1, j); k <= k1; ++k) ua[k] -= f * faceGradient(ph, k, s, inv_h);
-  }
+  subtractGradient(phi, dt, CellRange{0, grid_.nx - 1, 0, grid_.ny - 1}, u);
   boundary_.fillGhosts(u);
 }
 
 void FluidSolver::correctVelocity(const Field& phi, double dt, int ci0, int cj0, int ci1, int cj1) {
+  subtractGradient(phi, dt, CellRange{ci0, ci1, cj0, cj1}, u_);
+}
+
+void FluidSolver::subtractGradient(const Field& phi, double dt, const CellRange& box, VelocityField& u) const {
   const Grid& g = grid_;
   const double f = dt / params_.rho;
   for (int a = 0; a < 2; ++a) {
@@ -150,16 +143,16 @@ void FluidSolver::correctVelocity(const Field& phi, double dt, int ci0, int cj0,
     unknownRange(a, i0, i1, j0, j1);
     // A face of component a at (i,j) lies between cells (i,j) - e_a and (i,j); both must be inside
     // the box (faces on the box boundary keep their flux, so the box's net flux is unchanged).
-    const bool whole = ci0 == 0 && cj0 == 0 && ci1 == g.nx - 1 && cj1 == g.ny - 1;
+    const bool whole = box.i0 == 0 && box.j0 == 0 && box.i1 == g.nx - 1 && box.j1 == g.ny - 1;
     if (!whole) {
-      i0 = std::max(i0, a == 0 ? ci0 + 1 : ci0);
-      j0 = std::max(j0, a == 1 ? cj0 + 1 : cj0);
-      i1 = std::min(i1, ci1);
-      j1 = std::min(j1, cj1);
+      i0 = std::max(i0, a == 0 ? box.i0 + 1 : box.i0);
+      j0 = std::max(j0, a == 1 ? box.j0 + 1 : box.j0);
+      i1 = std::min(i1, box.i1);
+      j1 = std::min(j1, box.j1);
     }
     const int s = g.step(a);
     const double inv_h = 1.0 / g.h(a);
-    double* ua = u_[a].data();
+    double* ua = u[a].data();
     const double* ph = phi.data();
 #pragma omp parallel for num_threads(params_.threads) schedule(static)
     for (int j = j0; j <= j1; ++j) {

@@ -107,16 +107,21 @@ void ImmersedBoundary::correct(FluidSolver& fluid, double dt) {
   fluid.refreshGhosts();
 }
 
-void ImmersedBoundary::correctGlobal(FluidSolver& fluid, double dt) {
+RhsSupport ImmersedBoundary::fillSource(const FluidSolver& fluid, double dt, std::vector<double>& rhs) const {
   const Grid& g = grid_;
-  rhs_.assign(static_cast<std::size_t>(g.cells()), 0.0);
   const StencilView v(g, fluid.velocity());
   const double scale = fluid.params().rho / dt;
   // div(u2) differs from the projected div(u1) = 0 only where the averaging acted: inside the box.
   for (int j = box_.j0; j <= box_.j1; ++j)
     for (int i = box_.i0; i <= box_.i1; ++i)
-      rhs_[static_cast<std::size_t>(j) * g.nx + i] = scale * divergence(v, g.idx(i, j));  // eq. 2.21
-  fluid.solvePoisson(rhs_, sol_, RhsSupport{box_.i0, box_.i1, box_.j0, box_.j1});
+      rhs[static_cast<std::size_t>(j) * g.nx + i] = scale * divergence(v, g.idx(i, j));  // eq. 2.21
+  return RhsSupport{box_.i0, box_.i1, box_.j0, box_.j1};
+}
+
+void ImmersedBoundary::correctGlobal(FluidSolver& fluid, double dt) {
+  const Grid& g = grid_;
+  rhs_.assign(static_cast<std::size_t>(g.cells()), 0.0);
+  fluid.solvePoisson(rhs_, sol_, fillSource(fluid, dt, rhs_));
   Field& p = fluid.pressure();
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {

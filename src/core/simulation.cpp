@@ -1,4 +1,3 @@
-#include <algorithm>
 #include "ibmfem/core/simulation.h"
 
 #include <cmath>
@@ -86,8 +85,8 @@ Simulation::Simulation(const Scene& scene) : scene_(scene), fluid_(scene.grid, s
   applyInitialCondition(scene_.initial, fluid_);
   if (!bodies_.empty()) {
     ib_ = std::make_unique<ImmersedBoundary>(scene_.grid, scene_.ib);
-    const auto rc = scene_.grid.cellOf(scene_.pressure_reference);  // the retrieval reads p_ref there
-    ib_->setReferenceCell(std::clamp(rc[0], 0, scene_.grid.nx - 1), std::clamp(rc[1], 0, scene_.grid.ny - 1));
+    const auto rc = referenceCell(scene_.grid, scene_.pressure_reference);  // the retrieval reads p_ref there
+    ib_->setReferenceCell(rc[0], rc[1]);
     digitize();
     ib_->average(fluid_);  // the start field already respects the bodies
     fluid_.refreshGhosts();

@@ -96,8 +96,8 @@ SurfaceLoads retrieveLoads(const FluidSolver& fluid, const SurfacePolygon& surfa
   out.viscous_traction.resize(n);
   out.traction.resize(n);
   out.cell.resize(n);
-  const auto rc = g.cellOf(params.reference_point);
-  const double p_ref = fluid.pressure()(std::clamp(rc[0], 0, g.nx - 1), std::clamp(rc[1], 0, g.ny - 1));
+  const auto rc = referenceCell(g, params.reference_point);
+  const double p_ref = fluid.pressure()(rc[0], rc[1]);
   const double mu = fluid.params().rho * fluid.params().nu;
   const double s_probe = params.probe_cells * std::sqrt(g.dx * g.dy);
   for (int k = 0; k < n; ++k) {

@@ -130,6 +130,8 @@ class FluidSolver {
 
  private:
   void computeH(VelocityField& h) const;
+  /// u -= dt/rho grad(phi) on the unknown faces of u whose both cells lie in `box` (eq. 2.13, 2.22).
+  void subtractGradient(const Field& phi, double dt, const CellRange& box, VelocityField& u) const;
 
   Grid grid_;
   FluidParams params_;

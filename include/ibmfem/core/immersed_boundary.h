@@ -107,6 +107,8 @@ class ImmersedBoundary {
   void correctSmall(FluidSolver& fluid, double dt);
   void correctGlobal(FluidSolver& fluid, double dt);
   void correctWindowed(FluidSolver& fluid, double dt);
+  /// rho/dt div(u2) into the box's cells of a whole-grid rhs (eq. 2.21); the box is its support.
+  RhsSupport fillSource(const FluidSolver& fluid, double dt, std::vector<double>& rhs) const;
   void placeWindow(Pending& w, const FluidSolver& fluid) const;
 
   Grid grid_;

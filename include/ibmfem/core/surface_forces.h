@@ -4,12 +4,21 @@
 // from the wall-normal velocity profile (the default), combined into the traction t = -p n + tau n
 // (eq. 2.28, 2.32) at every surface node; integrated forces, moment and coefficients per body.
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include "ibmfem/core/fluid.h"
 #include "ibmfem/core/geometry.h"
 
 namespace ibmfem {
+
+/// The cell where p_ref is read: the cell of `x`, clamped into the grid. The retrieval reads it, and the
+/// windowed correction keeps p2 exact there, so both take it from here.
+inline std::array<int, 2> referenceCell(const Grid& g, const Vec2& x) {
+  const auto c = g.cellOf(x);
+  return {std::clamp(c[0], 0, g.nx - 1), std::clamp(c[1], 0, g.ny - 1)};
+}
 
 /// Loads at the surface nodes.
 struct SurfaceLoads {
