@@ -283,3 +283,61 @@ TEST(Poisson, FusedEndsSolveIsExactForEveryBoundaryAndSize) {
       EXPECT_TRUE(std::equal(fused[0].begin(), fused[0].end(), fused[1].begin())) << "1 and 2 threads differ";
     }
 }
+
+// Grids of 48 lines or more split the tridiagonal solves into two halves eliminated towards each other
+// (poisson_fft_impl.h). On such grids, for every boundary combination: the whole-array solve inverts
+// the operator; a rhs supported in the first half only, the second only, or across the join gives the
+// full solution by the supported solve and by coefficients (NaN-filled, so a line read before it was
+// written shows); and 1, 2 and 3 threads give the same bits, the fused solve included.
+TEST(Poisson, TwoHalvesOfTheSweepsGiveTheFullSolutionForAnySupportAndThreadCount) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int nx = 100, ny = 72;
+  const double dx = 0.02, dy = 0.025;
+  const std::vector<CellRange> supports{{5, 12, 3, 20}, {70, 99, 40, 71}, {30, 80, 20, 50}};
+  const std::vector<CellRange> everywhere{{0, nx - 1, 0, ny - 1}};
+  for (const PoissonBoundary& bc : allCombinations())
+    for (const CellRange& sup : supports) {
+      std::vector<double> r(nx * ny, 0.0), lp;
+      double mean = 0;
+      int count = 0;
+      for (int j = sup.j0; j <= sup.j1; ++j)
+        for (int i = sup.i0; i <= sup.i1; ++i, ++count) mean += (r[j * nx + i] = u(rng));
+      if (bc.singular())
+        for (int j = sup.j0; j <= sup.j1; ++j)
+          for (int i = sup.i0; i <= sup.i1; ++i) r[j * nx + i] -= mean / count;
+      SCOPED_TRACE(bc.describe() + " support i " + std::to_string(sup.i0) + ".." + std::to_string(sup.i1));
+      std::vector<std::vector<double>> full, part, fused, windowed;
+      for (int threads : {1, 2, 3}) {
+        FftPoissonSolver f(nx, ny, dx, dy, bc, threads);
+        std::vector<double> a, b, c(nx * ny, std::nan("")), d;
+        f.solve(r, a);
+        f.solve(r, b, sup);
+        f.solveCoefficients(r, sup, c);
+        f.evaluate(c, everywhere, d);
+        ArrayEnds ends(nx, r);
+        f.solve(ends);
+        full.push_back(a);
+        part.push_back(b);
+        windowed.push_back(d);
+        fused.push_back(ends.p());
+      }
+      applyLaplacian(nx, ny, dx, dy, bc, full[0], lp);
+      double res = 0, scale = 0, pscale = 0, diff = 0;
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        res = std::max(res, std::abs(lp[k] - r[k]));
+        scale = std::max(scale, std::abs(r[k]));
+        pscale = std::max(pscale, std::abs(full[0][k]));
+        diff = std::max({diff, std::abs(part[0][k] - full[0][k]), std::abs(windowed[0][k] - full[0][k]),
+                         std::abs(fused[0][k] - full[0][k])});
+      }
+      EXPECT_LT(res / scale, 1e-10);
+      EXPECT_LT(diff, 1e-12 * pscale);
+      for (int t = 1; t < 3; ++t) {
+        EXPECT_TRUE(full[t] == full[0]) << t + 1 << " threads: whole-array solve";
+        EXPECT_TRUE(part[t] == part[0]) << t + 1 << " threads: supported solve";
+        EXPECT_TRUE(windowed[t] == windowed[0]) << t + 1 << " threads: coefficients";
+        EXPECT_TRUE(fused[t] == fused[0]) << t + 1 << " threads: fused solve";
+      }
+    }
+}

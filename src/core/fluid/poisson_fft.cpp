@@ -85,6 +85,7 @@ FftPoissonSolver::Impl::Impl(int nx_, int ny_, double dx, double dy, const Poiss
   ld = tt.ld;
   norm = tt.norm * (transform_both ? ts.norm : 1.0);
   buf.assign(lineOffset(n_s), 0.0);
+  split = n_s;  // one half unless the tridiagonal solves split the lines (factorTridiagonals)
   makePlans();
   if (!transform_both) {
     factorTridiagonals();
@@ -184,15 +185,28 @@ void FftPoissonSolver::Impl::makeBlockPlans() {
   fftw_wisdom::save();
 }
 
-/// Precomputes the Thomas sweep for every wavenumber m: the matrix along s is
+/// Precomputes the twisted Thomas sweeps for every wavenumber m: the matrix along s is
 /// off * (x[s-1] + x[s+1]) + (diag_s + lambda_m) x[s], with the boundary rows modified by the ghost
-/// rule (Neumann: ghost = x[0], so -1/h^2; Dirichlet on the face: ghost = -x[0], so -3/h^2).
+/// rule (Neumann: ghost = x[0], so -1/h^2; Dirichlet on the face: ghost = -x[0], so -3/h^2). Lines
+/// 0..split-1 are eliminated upwards (pivot d_s = b_s - off cp[s-1], cp[s] = c_s / d_s), lines
+/// split..n_s-1 downwards (d_s = b_s - off cp[s+1], cp[s] = a_s / d_s); the two meet in a 2 x 2 solve.
 void FftPoissonSolver::Impl::factorTridiagonals() {
   off = 1.0 / (h_s * h_s);
+  // The halves' boundary at a whole block (the fused solve's blocks then belong to one half each),
+  // near the middle; grids of fewer than 48 lines keep one half.
+  split = kBlock * static_cast<int>(std::lround(n_s / (2.0 * kBlock)));
+  if (split <= 0 || split >= n_s) split = n_s;
   auto end_diag = [&](PoissonBc b) { return b == PoissonBc::Neumann ? -off : -3.0 * off; };
   const bool s_singular = bc.low(axis_s) == PoissonBc::Neumann && bc.high(axis_s) == PoissonBc::Neumann;
   cp.assign(buf.size(), 0.0);
   inv_den.assign(buf.size(), 0.0);
+  inv_join.assign(ld, 1.0);
+  join_lo.assign(ld, 0.0);
+  join_hi.assign(ld, 0.0);
+  auto check = [](double den) {
+    if (std::abs(den) < 1e-300) throw std::runtime_error("poisson: singular tridiagonal system");
+    return den;
+  };
   for (int m = 0; m < ld; ++m) {
     if (tt.dead[m]) {  // always zero: any regular sweep keeps it so (1 on the diagonal)
       for (int s = 0; s < n_s; ++s) inv_den[lineOffset(s) + m] = 1.0;
@@ -201,22 +215,31 @@ void FftPoissonSolver::Impl::factorTridiagonals() {
     const double lam = tt.lambda[m];
     const bool pin = s_singular && std::abs(lam) < 1e-300;
     if (pin) pinned_mode = m;
-    double cprev = 0.0;
-    for (int s = 0; s < n_s; ++s) {
-      double b = -2.0 * off + lam;
+    auto row = [&](int s, double& a, double& b, double& c) {  // sub-, main and super-diagonal of row s
+      b = -2.0 * off + lam;
       if (n_s == 1) b = lam + (bc.low(axis_s) == PoissonBc::Neumann ? 0.0 : -2.0 * off) +
                         (bc.high(axis_s) == PoissonBc::Neumann ? 0.0 : -2.0 * off);
       else if (s == 0) b = end_diag(bc.low(axis_s)) + lam;
       else if (s == n_s - 1) b = end_diag(bc.high(axis_s)) + lam;
-      double c = s < n_s - 1 ? off : 0.0;
-      double a = s > 0 ? off : 0.0;
+      c = s < n_s - 1 ? off : 0.0;
+      a = s > 0 ? off : 0.0;
       if (pin && s == 0) { b = 1.0; c = 0.0; }  // x[0] = 0 fixes the free constant
-      const double den = b - a * cprev;
-      if (std::abs(den) < 1e-300) throw std::runtime_error("poisson: singular tridiagonal system");
+    };
+    double a, b, c, prev = 0.0;
+    for (int s = 0; s < split; ++s) {
+      row(s, a, b, c);
+      const double den = check(b - a * prev);
       inv_den[lineOffset(s) + m] = 1.0 / den;
-      cprev = c / den;
-      cp[lineOffset(s) + m] = cprev;
+      prev = cp[lineOffset(s) + m] = c / den;
     }
+    prev = 0.0;
+    for (int s = n_s - 1; s >= split; --s) {
+      row(s, a, b, c);
+      const double den = check(b - c * prev);
+      inv_den[lineOffset(s) + m] = 1.0 / den;
+      prev = cp[lineOffset(s) + m] = a / den;
+    }
+    if (split < n_s) inv_join[m] = 1.0 / check(1.0 - cp[lineOffset(split - 1) + m] * cp[lineOffset(split) + m]);
   }
 }
 

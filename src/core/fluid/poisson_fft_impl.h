@@ -48,7 +48,14 @@ struct FftPoissonSolver::Impl {
   AxisTransform tt, ts;
   double norm;
   std::vector<double> buf;          // buf[s * ld + t]
-  std::vector<double> cp, inv_den;  // Thomas coefficients per (s, m)
+  // The tridiagonal solves across the lines, a twisted factorisation: the lines 0..split-1 are
+  // eliminated upwards and split..n_s-1 downwards, and the two halves meet at lines split-1 and split,
+  // so each half reads and writes only its own lines (Share). Per (s, m): inv_den the
+  // elimination's 1/pivot, cp its multiplier (of x[s+1] in the first half, of x[s-1] in the second).
+  int split = 0;
+  std::vector<double> cp, inv_den;
+  std::vector<double> inv_join;          // per m: 1 / (1 - cp[split-1] cp[split])
+  std::vector<double> join_lo, join_hi;  // per m: the joined lines' solution, between the sweeps' phases
   double off = 0.0;                 // off-diagonal 1/h_s^2
   int pinned_mode = -1;             // singular mode (lambda = 0 with a singular s-direction)
   // FFTW fixes the thread count of a plan when planning: one set of plans per count used.
@@ -94,7 +101,34 @@ struct FftPoissonSolver::Impl {
   // poisson_fft_lines.cpp: sweeps and solves by lines
   void solvePinnedColumn(std::vector<double>& x) const;
   void solveTridiagonals(double* xs, int s0, int s1);
-  void sweep(double* x, int s0, int s1, int m0, int m1) const;
+  void sweepShare(double* x, int s0, int s1, int id, int nth);  ///< inside a parallel region, by every thread
+  void eliminateHalf(double* x, int h, int s0, int s1, int m0, int m1) const;
+  void joinHalves(const double* x, int s0, int s1, int m0, int m1);
+  void substituteHalf(double* x, int h, int s0, int s1, int m0, int m1) const;
+  /// Who works on which half of the lines: with one thread that thread on both (half -1); with more,
+  /// the first nth/2 threads share the first half and the others the second, so that a thread's lines
+  /// stay on its core from the rhs through the sweeps to the pressure (data the other core wrote last
+  /// cost about twice as much per pass on the 2-vCPU development VM in some host placements). With
+  /// one half (split = n_s) all threads share it.
+  struct Share {
+    int half = -1, rank = 0, size = 1;
+  };
+  Share share(int id, int nth) const {
+    if (nth <= 1) return Share{};
+    if (split >= n_s) return Share{0, id, nth};
+    const int first = nth / 2;
+    return id < first ? Share{0, id, first} : Share{1, id - first, nth - first};
+  }
+  /// Lines lo .. hi - 1 of half h (-1: all).
+  void halfLines(int h, int& lo, int& hi) const {
+    lo = h == 1 ? split : 0;
+    hi = h == 0 ? split : n_s;
+  }
+  /// The even part of lo .. hi - 1 that `s` takes: c0 .. c1 - 1.
+  static void part(const Share& s, int lo, int hi, int& c0, int& c1) {
+    c0 = lo + static_cast<int>(static_cast<long>(hi - lo) * s.rank / s.size);
+    c1 = lo + static_cast<int>(static_cast<long>(hi - lo) * (s.rank + 1) / s.size);
+  }
   fftw_plan linesPlan(int count, bool forward = true);
   bool alignedLikeBuf(const double* p) const;
   bool supportLines(const CellRange& sup, int& s0, int& s1) const;

@@ -36,6 +36,7 @@ IBMFEM_HOT_KERNEL void substituteZeroLine(double* x, const double* xq, const dou
 
 /// The singular mode's column (lambda = 0 with Neumann at both ends of s): a consistent rhs (zero
 /// mean), x[0] pinned, and the zero-mean solution returned. x: the column, lines outside s0..s1 zero.
+/// The same twisted factorisation as the sweeps (factorTridiagonals), one wavenumber.
 void FftPoissonSolver::Impl::solvePinnedColumn(std::vector<double>& x) const {
   auto removeMean = [&] {
     double mean = 0.0;
@@ -45,16 +46,25 @@ void FftPoissonSolver::Impl::solvePinnedColumn(std::vector<double>& x) const {
   };
   removeMean();
   x[0] = 0.0;
-  const std::size_t m = pinned_mode;
-  x[0] *= inv_den[m];
-  for (int s = 1; s < n_s; ++s) x[s] = (x[s] - off * x[s - 1]) * inv_den[lineOffset(s) + m];
-  for (int s = n_s - 2; s >= 0; --s) x[s] -= cp[lineOffset(s) + m] * x[s + 1];
+  const int m = pinned_mode;
+  auto at = [&](int s) { return lineOffset(s) + m; };
+  x[0] *= inv_den[at(0)];
+  for (int s = 1; s < split; ++s) x[s] = (x[s] - off * x[s - 1]) * inv_den[at(s)];
+  if (split < n_s) {
+    x[n_s - 1] *= inv_den[at(n_s - 1)];
+    for (int s = n_s - 2; s >= split; --s) x[s] = (x[s] - off * x[s + 1]) * inv_den[at(s)];
+    const double lo = (x[split - 1] - cp[at(split - 1)] * x[split]) * inv_join[m];
+    x[split] -= cp[at(split)] * lo;
+    x[split - 1] = lo;
+  }
+  for (int s = split - 2; s >= 0; --s) x[s] -= cp[at(s)] * x[s + 1];
+  for (int s = split + 1; s < n_s; ++s) x[s] -= cp[at(s)] * x[s - 1];
   removeMean();
 }
 
-/// Thomas sweeps on xs (laid out like buf), vectorised across wavenumbers; each thread owns a
-/// contiguous block of m. The rhs lines outside s0..s1 are taken as zero and are not even read (nor
-/// need to be set): the sweeps write them without reading.
+/// Thomas sweeps on xs (laid out like buf), vectorised across wavenumbers, by the threads' shares of
+/// the two halves (sweepShare). The rhs lines outside s0..s1 are taken as zero and are not even read
+/// (nor need to be set): the sweeps write them without reading.
 void FftPoissonSolver::Impl::solveTridiagonals(double* xs, int s0, int s1) {
   // The pinned mode's mean couples all lines: solve that one column on its own, then put it back
   // over what the sweeps below leave in it.
@@ -65,30 +75,81 @@ void FftPoissonSolver::Impl::solveTridiagonals(double* xs, int s0, int s1) {
     solvePinnedColumn(column);
   }
 #pragma omp parallel num_threads(threads)
-  {
-    const int nth = omp_get_num_threads(), id = omp_get_thread_num();
-    sweep(xs, s0, s1, static_cast<int>(static_cast<long>(ld) * id / nth), static_cast<int>(static_cast<long>(ld) * (id + 1) / nth));
-  }
+  sweepShare(xs, s0, s1, omp_get_thread_num(), omp_get_num_threads());
   for (std::size_t s = 0; s < column.size(); ++s) xs[lineOffset(static_cast<int>(s)) + pinned_mode] = column[s];
 }
 
-/// Forward elimination and back substitution over every line for the wavenumbers m0..m1-1 of x;
-/// rhs lines outside s0..s1 are taken as zero.
-void FftPoissonSolver::Impl::sweep(double* x, int s0, int s1, int m0, int m1) const {
-  const double* c = cp.data();
+/// The whole twisted sweep, called by every thread of a parallel region: each eliminates its share of
+/// the wavenumbers over the lines of its half, all join the halves, each substitutes back over its
+/// half. The same arithmetic for every thread count.
+void FftPoissonSolver::Impl::sweepShare(double* x, int s0, int s1, int id, int nth) {
+  const Share sh = share(id, nth);
+  int m0, m1;
+  part(sh, 0, ld, m0, m1);
+  for (int h = 0; h < 2; ++h)
+    if (sh.half < 0 || sh.half == h) eliminateHalf(x, h, s0, s1, m0, m1);
+#pragma omp barrier
+  joinHalves(x, s0, s1, static_cast<int>(static_cast<long>(ld) * id / nth), static_cast<int>(static_cast<long>(ld) * (id + 1) / nth));
+#pragma omp barrier
+  for (int h = 0; h < 2; ++h)
+    if (sh.half < 0 || sh.half == h) substituteHalf(x, h, s0, s1, m0, m1);
+}
+
+/// Forward elimination of half h for the wavenumbers m0..m1-1 of x: the first half from line 0 up to
+/// split - 1, the second from line n_s - 1 down to split (eq. of factorTridiagonals). Rhs lines
+/// outside s0..s1 are zero; before the first line of the support the eliminated values stay zero.
+void FftPoissonSolver::Impl::eliminateHalf(double* x, int h, int s0, int s1, int m0, int m1) const {
+  const int dir = h == 0 ? 1 : -1, last = h == 0 ? split - 1 : split;
+  const int start = h == 0 ? std::max(0, s0) : std::min(n_s - 1, s1);
+  if ((last - start) * dir < 0) return;  // the support does not reach this half
   const double* inv = inv_den.data();
   {
-    const std::size_t r = lineOffset(s0);  // lines below s0 eliminate to zero
+    const std::size_t r = lineOffset(start);
     for (int m = m0; m < m1; ++m) x[r + m] *= inv[r + m];
   }
-  for (int s = s0 + 1; s < n_s; ++s) {
-    const std::size_t r = lineOffset(s), q = r - ld;
-    if (s <= s1) eliminateLine(x + r, x + q, inv + r, off, m0, m1);
+  for (int s = start + dir; (last - s) * dir >= 0; s += dir) {
+    const std::size_t r = lineOffset(s), q = lineOffset(s - dir);
+    if (s >= s0 && s <= s1) eliminateLine(x + r, x + q, inv + r, off, m0, m1);
     else eliminateZeroLine(x + r, x + q, inv + r, off, m0, m1);
   }
-  for (int s = n_s - 2; s >= 0; --s) {
-    const std::size_t r = lineOffset(s), q = r + ld;
-    if (s >= s0) substituteLine(x + r, x + q, c + r, m0, m1);
+}
+
+/// The two lines where the halves meet, for m0..m1-1: x[split-1] = y - c z and x[split] = z - a x[split-1]
+/// solved together (y, z: the halves' eliminated values there), into join_lo and join_hi.
+void FftPoissonSolver::Impl::joinHalves(const double* x, int s0, int s1, int m0, int m1) {
+  const std::size_t lo = lineOffset(split - 1);
+  const bool live_lo = s0 <= split - 1;
+  if (split == n_s) {  // one half: its last line is solved already
+    for (int m = m0; m < m1; ++m) join_lo[m] = live_lo ? x[lo + m] : 0.0;
+    return;
+  }
+  const std::size_t hi = lineOffset(split);
+  const bool live_hi = s1 >= split;
+  for (int m = m0; m < m1; ++m) {
+    const double y = live_lo ? x[lo + m] : 0.0, z = live_hi ? x[hi + m] : 0.0;
+    join_lo[m] = (y - cp[lo + m] * z) * inv_join[m];
+    join_hi[m] = z - cp[hi + m] * join_lo[m];
+  }
+}
+
+/// Back substitution over half h for m0..m1-1, outwards from the joined lines; lines whose eliminated
+/// value was never written (before the support) take the form without it.
+void FftPoissonSolver::Impl::substituteHalf(double* x, int h, int s0, int s1, int m0, int m1) const {
+  const double* c = cp.data();
+  if (h == 0) {
+    std::copy(join_lo.begin() + m0, join_lo.begin() + m1, x + lineOffset(split - 1) + m0);
+    for (int s = split - 2; s >= 0; --s) {
+      const std::size_t r = lineOffset(s), q = r + ld;
+      if (s >= s0) substituteLine(x + r, x + q, c + r, m0, m1);
+      else substituteZeroLine(x + r, x + q, c + r, m0, m1);
+    }
+    return;
+  }
+  if (split == n_s) return;
+  std::copy(join_hi.begin() + m0, join_hi.begin() + m1, x + lineOffset(split) + m0);
+  for (int s = split + 1; s < n_s; ++s) {
+    const std::size_t r = lineOffset(s), q = r - ld;
+    if (s <= s1) substituteLine(x + r, x + q, c + r, m0, m1);
     else substituteZeroLine(x + r, x + q, c + r, m0, m1);
   }
 }
@@ -229,11 +290,12 @@ void FftPoissonSolver::Impl::solve(PoissonEnds& ends) {
     ends.solution(linesBlock(0, n_s - 1, buf.data()));
     return;
   }
-  // Three phases in one parallel region. 1: each block of lines is made and transformed while in
-  // cache; 2: the tridiagonal sweeps, each thread across all lines for its share of the wavenumbers;
-  // 3: each block is transformed back and taken while in cache. The same arithmetic for every thread
-  // count: 1-thread plans of one block, and every wavenumber's sweep in the same order.
-  const int blocks = (n_s + kBlock - 1) / kBlock;
+  // Three phases in one parallel region, each thread on the blocks of lines of its share of the
+  // sweep's halves (Share): 1: each block is made and transformed while in cache; 2: the
+  // twisted tridiagonal sweeps, each half over its own lines; 3: each block is transformed back and
+  // taken while in cache. So a thread's lines stay on its core from the rhs to the pressure. The same
+  // arithmetic for every thread count: 1-thread plans of one block, every wavenumber's sweep in the
+  // same order.
   double* x = buf.data();
   auto lines = [&](int b, int& s0, int& s1) {
     s0 = b * kBlock;
@@ -244,14 +306,19 @@ void FftPoissonSolver::Impl::solve(PoissonEnds& ends) {
     scratch.resize(threads, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
 #pragma omp parallel num_threads(threads)
   {
-    double* scr = makhoul ? scratch[omp_get_thread_num()].data() : nullptr;
-#pragma omp for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
+    const int nth = omp_get_num_threads(), id = omp_get_thread_num();
+    double* scr = makhoul ? scratch[id].data() : nullptr;
+    const Share sh = share(id, nth);
+    int lo, hi, b0, b1;  // the half's lines lo..hi-1 are the blocks lo/kBlock .. (its split is a multiple of kBlock)
+    halfLines(sh.half, lo, hi);
+    part(sh, lo / kBlock, (hi + kBlock - 1) / kBlock, b0, b1);
+    for (int b = b0; b < b1; ++b) {
       int s0, s1;
       lines(b, s0, s1);
       ends.rhs(linesBlock(s0, s1, x));
       transformBlock(x, s0, s1, true, scr);
     }
+#pragma omp barrier
     if (pinned_mode >= 0) {
 #pragma omp single
       {
@@ -260,17 +327,13 @@ void FftPoissonSolver::Impl::solve(PoissonEnds& ends) {
         solvePinnedColumn(pinned);
       }
     }
-    {
-      const int nth = omp_get_num_threads(), id = omp_get_thread_num();
-      sweep(x, 0, n_s - 1, static_cast<int>(static_cast<long>(ld) * id / nth), static_cast<int>(static_cast<long>(ld) * (id + 1) / nth));
-    }
+    sweepShare(x, 0, n_s - 1, id, nth);
 #pragma omp barrier
     if (pinned_mode >= 0) {
 #pragma omp single
       for (int s = 0; s < n_s; ++s) x[lineOffset(s) + pinned_mode] = pinned[s];
     }
-#pragma omp for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
+    for (int b = b0; b < b1; ++b) {
       int s0, s1;
       double* first = lines(b, s0, s1);
       transformBlock(x, s0, s1, false, scr);

@@ -115,7 +115,8 @@ class FftPoissonSolver : public PoissonSolver {
 
   void solve(const std::vector<double>& rhs, std::vector<double>& p) override;
   /// In blocks of lines, each made, transformed and later back-transformed and taken while in cache;
-  /// the tridiagonal solves run in strips of wavenumbers across all lines. One parallel region, and
+  /// the tridiagonal solves eliminate the two halves of the lines towards each other, each half by
+  /// the threads that made its blocks. One parallel region, and
   /// the same arithmetic for every thread count (1-thread FFTW plans run by our own threads).
   void solve(PoissonEnds& ends) override;
   /// Transforms only the lines that cross the support (the others are zero): the forward transform
