@@ -37,27 +37,28 @@ namespace {
 // many bytes is the step's bandwidth ceiling for its own pass structure. The health checks
 // (FluidSolver::diagnose, 24 B) and the immersed boundary run outside this benchmark's step.
 struct Pass {
-  const char* what;
+  std::string what;
   double bytes;
 };
-constexpr Pass kPasses[] = {
-    {"predict: H and the AB2 update in one pass (u, v, H_old read; H, u, v written)", 64},
-    {"Poisson rhs and forward transform, per block of lines (u, v read; the line written)", 24},
-    {"tridiagonal sweeps, forward and back (line, 1/den, c read; the line written twice)", 48},
-    {"backward transform and pressure, per block of lines (line read; p written)", 16},
-    {"velocity correction (p read; u, v read and written)", 40},
-};
+// The sweeps' Thomas coefficients (1/den and c, 16 B) are read only where a wavenumber's recursion has
+// not yet reached its fixed point; elsewhere they come from one line in cache (poisson_fft_impl.h).
+// `share`: that part of the (line, wavenumber) pairs, FftPoissonSolver::coefficientShare.
+std::vector<Pass> countedPasses(double share) {
+  return {
+      {"predict: H and the AB2 update in one pass (u, v, H_old read; H, u, v written)", 64},
+      {"Poisson rhs and forward transform, per block of lines (u, v read; the line written)", 24},
+      {"tridiagonal sweeps, forward and back (the line read and written twice)", 32},
+      {"Thomas coefficients 1/den and c where not yet converged (" + std::to_string(share).substr(0, 5) + " of 16 B)", 16 * share},
+      {"backward transform and pressure, per block of lines (line read; p written)", 16},
+      {"velocity correction (p read; u, v read and written)", 40},
+  };
+}
 // The step before the fused passes, counted the same way: computeH 32, AB2 update 64, divergence 24,
 // gather (transpose) 16, FFT 16, sweeps 48, inverse FFT 16, scatter 16, copy into p 16, correction 40.
 constexpr double kBytesBefore = 288.0;
 constexpr int kPassesBefore = 10;
 
-double countedBytes() {
-  double b = 0.0;
-  for (const Pass& p : kPasses) b += p.bytes;
-  return b;
-}
-const double kCountedBytesPerCellStep = countedBytes();
+double g_counted_bytes = 0.0;  // per cell-step, for the bench's grid (set in main)
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -178,7 +179,7 @@ void benchMode(const Grid& g, const std::string& mode, int steps, int runs, doub
   const double load1 = loadAverage();
   const double pr = t1.predict - t0.predict, po = t1.poisson - t0.poisson, bo = t1.boundary - t0.boundary;
   const double tot = pr + po + bo, m = median(per_step), ns = m / g.cells() * 1e9;
-  const double ceiling_ns = kCountedBytesPerCellStep / triad;  // bytes / (GB/s) = ns
+  const double ceiling_ns = g_counted_bytes / triad;  // bytes / (GB/s) = ns
   std::string tuned;
   if (const ThreadTuner* t = f.threadTuner())
     tuned = " [tuner: " + std::to_string(t->stepsAt(1)) + " steps at 1, " + std::to_string(t->stepsAt(triad_threads)) +
@@ -189,7 +190,7 @@ void benchMode(const Grid& g, const std::string& mode, int steps, int runs, doub
               "%.2fx one | load %.2f -> %.2f%s\n",
               mode.c_str(), ns, m * 1e3, dt / m, 100 * pr / tot, 100 * po / tot, 100 * bo / tot, triad,
               f.threadTuner() ? f.activeThreads() : triad_threads,
-              kCountedBytesPerCellStep, ceiling_ns, ceiling_ns / ns, triad_threads, scaling, load0, load1, tuned.c_str());
+              g_counted_bytes, ceiling_ns, ceiling_ns / ns, triad_threads, scaling, load0, load1, tuned.c_str());
   const double timed_steps = static_cast<double>(runs) * steps;
   std::printf("BENCH fluid threads=%s ns_cell_step=%.3f ms_step=%.4f rtf=%.3f predict_ms=%.4f poisson_ms=%.4f "
               "cpu_ms_step=%.4f triad_gbs=%.2f ceiling_share=%.3f core_scaling=%.2f load0=%.2f load1=%.2f\n",
@@ -249,11 +250,16 @@ int main(int argc, char** argv) {
   const Grid g(nx, ny, 10.0, 7.5);
   std::printf("fluid step benchmark: %d x %d cells, dt = %g, %d steps x %d runs (median), after a warm-up; %d processors\n",
               nx, ny, dt, steps, runs, availableProcessors());
+  const FftPoissonSolver fft(g.nx, g.ny, g.dx, g.dy, thesisParams("1").bc.poisson(), 1);
+  const std::vector<Pass> passes = countedPasses(fft.coefficientShare());
+  for (const Pass& p : passes) g_counted_bytes += p.bytes;
+  const int sweeps_and_coefficients = 1;  // counted as one pass
+  const std::size_t n_passes = passes.size() - sweeps_and_coefficients;
   std::printf("counted memory traffic: %.0f B/cell-step in %zu passes (before the fused passes: %.0f B in %d)\n",
-              kCountedBytesPerCellStep, sizeof(kPasses) / sizeof(kPasses[0]), kBytesBefore, kPassesBefore);
-  for (const Pass& p : kPasses) std::printf("  %3.0f B  %s\n", p.bytes, p.what);
-  std::printf("BENCH bytes counted=%.0f before=%.0f passes=%zu passes_before=%d\n", kCountedBytesPerCellStep, kBytesBefore,
-              sizeof(kPasses) / sizeof(kPasses[0]), kPassesBefore);
+              g_counted_bytes, n_passes, kBytesBefore, kPassesBefore);
+  for (const Pass& p : passes) std::printf("  %5.1f B  %s\n", p.bytes, p.what.c_str());
+  std::printf("BENCH bytes counted=%.0f before=%.0f passes=%zu passes_before=%d\n", g_counted_bytes, kBytesBefore,
+              n_passes, kPassesBefore);
   for (const std::string& mode : modes) benchMode(g, mode, steps, runs, dt);
   if (poisson) benchPoisson(g);
   rusage ru{};

@@ -341,3 +341,20 @@ TEST(Poisson, TwoHalvesOfTheSweepsGiveTheFullSolutionForAnySupportAndThreadCount
       }
     }
 }
+
+// The sweeps read the stored Thomas coefficients only until a wavenumber's recursion repeats itself to
+// the last bit; past that they read one line per half. On the thesis grid that leaves 15 % of the pairs
+// (bench_fluid counts 2.4 of the 16 B/cell-step); the low wavenumbers never converge, so it is never 0.
+// The solutions are those of the full arrays to the last bit (the cylinder's and default scene's time
+// series were cmp-equal before and after), and exact (the tests above run through the tails).
+TEST(Poisson, ConvergedThomasCoefficientsAreReadFromOneLine) {
+  PoissonBoundary bc;
+  bc.side = {PoissonBc::Neumann, PoissonBc::Dirichlet, PoissonBc::Periodic, PoissonBc::Periodic};
+  const double share = FftPoissonSolver(400, 300, 0.025, 0.025, bc, 1).coefficientShare();
+  EXPECT_GT(share, 0.02);
+  EXPECT_LT(share, 0.25);
+  PoissonBoundary walls;  // a DCT-II axis with its singular mode
+  const double share_walls = FftPoissonSolver(120, 90, 0.025, 0.025, walls, 1).coefficientShare();
+  EXPECT_GT(share_walls, 0.02);
+  EXPECT_LT(share_walls, 0.6);
+}

@@ -207,9 +207,20 @@ void FftPoissonSolver::Impl::factorTridiagonals() {
     if (std::abs(den) < 1e-300) throw std::runtime_error("poisson: singular tridiagonal system");
     return den;
   };
+  // converged[h][m]: the first distance d from half h's first line from which the coefficients repeat
+  // (n_s: never). A row's coefficients depend only on the previous row's and its own a, b, c, so once
+  // an interior row repeats its predecessor's pair, every later interior row does.
+  std::array<std::vector<int>, 2> converged{std::vector<int>(ld, n_s), std::vector<int>(ld, n_s)};
+  auto interior = [&](int s) { return s >= 1 && s <= n_s - 2; };
+  auto note = [&](int h, int m, int s, int prev, int d) {  // line s, d lines into half h, after line prev
+    const std::size_t r = lineOffset(s) + m, q = lineOffset(prev) + m;
+    if (converged[h][m] == n_s && interior(s) && interior(prev) && inv_den[r] == inv_den[q] && cp[r] == cp[q])
+      converged[h][m] = d;
+  };
   for (int m = 0; m < ld; ++m) {
     if (tt.dead[m]) {  // always zero: any regular sweep keeps it so (1 on the diagonal)
       for (int s = 0; s < n_s; ++s) inv_den[lineOffset(s) + m] = 1.0;
+      converged[0][m] = converged[1][m] = 0;
       continue;
     }
     const double lam = tt.lambda[m];
@@ -231,6 +242,7 @@ void FftPoissonSolver::Impl::factorTridiagonals() {
       const double den = check(b - a * prev);
       inv_den[lineOffset(s) + m] = 1.0 / den;
       prev = cp[lineOffset(s) + m] = c / den;
+      if (s > 0) note(0, m, s, s - 1, s);
     }
     prev = 0.0;
     for (int s = n_s - 1; s >= split; --s) {
@@ -238,9 +250,44 @@ void FftPoissonSolver::Impl::factorTridiagonals() {
       const double den = check(b - c * prev);
       inv_den[lineOffset(s) + m] = 1.0 / den;
       prev = cp[lineOffset(s) + m] = a / den;
+      if (s < n_s - 1) note(1, m, s, s + 1, n_s - 1 - s);
     }
     if (split < n_s) inv_join[m] = 1.0 / check(1.0 - cp[lineOffset(split - 1) + m] * cp[lineOffset(split) + m]);
   }
+  findTails(converged);
+}
+
+/// Each half's tail coefficients (those of its most converged wavenumbers) and, per distance from the
+/// half's first line, the first m from which all wavenumbers have converged there.
+void FftPoissonSolver::Impl::findTails(const std::array<std::vector<int>, 2>& converged) {
+  for (int h = 0; h < 2; ++h) {
+    const int lines = h == 0 ? split : n_s - split;
+    tail_inv[h].assign(ld, 1.0);
+    tail_cp[h].assign(ld, 0.0);
+    tail_from[h].assign(std::max(lines, 0), ld);
+    std::vector<int> later(ld + 1, 0);  // later[m]: the most lines any wavenumber >= m takes to converge
+    for (int m = ld - 1; m >= 0; --m) {
+      later[m] = std::max(later[m + 1], converged[h][m]);
+      if (converged[h][m] >= n_s) continue;
+      const int s = h == 0 ? converged[h][m] : n_s - 1 - converged[h][m];
+      tail_inv[h][m] = inv_den[lineOffset(s) + m];
+      tail_cp[h][m] = cp[lineOffset(s) + m];
+    }
+    // A single half ends on the boundary row, which is not interior: its last line never takes the tail.
+    const int last_interior = h == 0 ? std::min(lines - 1, n_s - 2) : lines - 1;
+    for (int d = 0; d < lines && d <= last_interior; ++d) {
+      int m = ld;
+      while (m > 0 && later[m - 1] <= d) --m;
+      tail_from[h][d] = m;
+    }
+  }
+}
+
+double FftPoissonSolver::Impl::coefficientShare() const {
+  double full = 0.0;
+  for (int h = 0; h < 2; ++h)
+    for (int m : tail_from[h]) full += m;
+  return n_s > 0 && ld > 0 ? full / (static_cast<double>(n_s) * ld) : 1.0;
 }
 
 void FftPoissonSolver::Impl::gather(const std::vector<double>& rhs) {
@@ -300,6 +347,7 @@ FftPoissonSolver::~FftPoissonSolver() = default;
 void FftPoissonSolver::solve(const std::vector<double>& rhs, std::vector<double>& p) { impl_->solve(rhs, p); }
 void FftPoissonSolver::solve(PoissonEnds& ends) { impl_->solve(ends); }
 void FftPoissonSolver::setThreads(int threads) { impl_->setThreads(threads); }
+double FftPoissonSolver::coefficientShare() const { return impl_->coefficientShare(); }
 void FftPoissonSolver::solve(const std::vector<double>& rhs, std::vector<double>& p, const CellRange& support) {
   impl_->solve(rhs, p, support);
 }

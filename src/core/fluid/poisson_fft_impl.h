@@ -55,6 +55,12 @@ struct FftPoissonSolver::Impl {
   int split = 0;
   std::vector<double> cp, inv_den;
   std::vector<double> inv_join;          // per m: 1 / (1 - cp[split-1] cp[split])
+  // Away from its half's first line a wavenumber's recursion reaches a fixed point, after which its
+  // coefficients repeat to the last bit: the sweeps then read them from one line per half (tail_inv,
+  // tail_cp: in L1) instead of the full arrays. tail_from[h][d]: the first m from which every
+  // wavenumber has converged d lines into half h (ld: none).
+  std::array<std::vector<double>, 2> tail_inv, tail_cp;
+  std::array<std::vector<int>, 2> tail_from;
   std::vector<double> join_lo, join_hi;  // per m: the joined lines' solution, between the sweeps' phases
   double off = 0.0;                 // off-diagonal 1/h_s^2
   int pinned_mode = -1;             // singular mode (lambda = 0 with a singular s-direction)
@@ -105,6 +111,19 @@ struct FftPoissonSolver::Impl {
   void eliminateHalf(double* x, int h, int s0, int s1, int m0, int m1) const;
   void joinHalves(const double* x, int s0, int s1, int m0, int m1);
   void substituteHalf(double* x, int h, int s0, int s1, int m0, int m1) const;
+  void findTails(const std::array<std::vector<int>, 2>& converged);
+  /// Calls k(coefficients, mlo, mhi) over m0..m1-1 of line s of half h: `full`'s line (indexed by m)
+  /// where the coefficients still change, the half's constant `tail` where they have converged.
+  template <class Kernel>
+  void byCoefficients(int h, int s, int m0, int m1, const std::vector<double>& full, const std::vector<double>& tail,
+                      Kernel&& k) const {
+    const int ms = std::clamp(tail_from[h][h == 0 ? s : n_s - 1 - s], m0, m1);
+    if (m0 < ms) k(full.data() + lineOffset(s), m0, ms);
+    if (ms < m1) k(tail.data(), ms, m1);
+  }
+  /// The share of (line, wavenumber) pairs whose sweeps read the full coefficient arrays (bench_fluid's
+  /// byte count).
+  double coefficientShare() const;
   /// Who works on which half of the lines: with one thread that thread on both (half -1); with more,
   /// the first nth/2 threads share the first half and the others the second, so that a thread's lines
   /// stay on its core from the rhs through the sweeps to the pressure (data the other core wrote last

@@ -102,15 +102,18 @@ void FftPoissonSolver::Impl::eliminateHalf(double* x, int h, int s0, int s1, int
   const int dir = h == 0 ? 1 : -1, last = h == 0 ? split - 1 : split;
   const int start = h == 0 ? std::max(0, s0) : std::min(n_s - 1, s1);
   if ((last - start) * dir < 0) return;  // the support does not reach this half
-  const double* inv = inv_den.data();
-  {
-    const std::size_t r = lineOffset(start);
-    for (int m = m0; m < m1; ++m) x[r + m] *= inv[r + m];
-  }
+  const std::vector<double>& tail = tail_inv[h];
+  byCoefficients(h, start, m0, m1, inv_den, tail, [&](const double* inv, int a, int b) {
+    double* xr = x + lineOffset(start);
+    for (int m = a; m < b; ++m) xr[m] *= inv[m];
+  });
   for (int s = start + dir; (last - s) * dir >= 0; s += dir) {
-    const std::size_t r = lineOffset(s), q = lineOffset(s - dir);
-    if (s >= s0 && s <= s1) eliminateLine(x + r, x + q, inv + r, off, m0, m1);
-    else eliminateZeroLine(x + r, x + q, inv + r, off, m0, m1);
+    double *xr = x + lineOffset(s), *xq = x + lineOffset(s - dir);
+    const bool live = s >= s0 && s <= s1;
+    byCoefficients(h, s, m0, m1, inv_den, tail, [&](const double* inv, int a, int b) {
+      if (live) eliminateLine(xr, xq, inv, off, a, b);
+      else eliminateZeroLine(xr, xq, inv, off, a, b);
+    });
   }
 }
 
@@ -135,22 +138,16 @@ void FftPoissonSolver::Impl::joinHalves(const double* x, int s0, int s1, int m0,
 /// Back substitution over half h for m0..m1-1, outwards from the joined lines; lines whose eliminated
 /// value was never written (before the support) take the form without it.
 void FftPoissonSolver::Impl::substituteHalf(double* x, int h, int s0, int s1, int m0, int m1) const {
-  const double* c = cp.data();
-  if (h == 0) {
-    std::copy(join_lo.begin() + m0, join_lo.begin() + m1, x + lineOffset(split - 1) + m0);
-    for (int s = split - 2; s >= 0; --s) {
-      const std::size_t r = lineOffset(s), q = r + ld;
-      if (s >= s0) substituteLine(x + r, x + q, c + r, m0, m1);
-      else substituteZeroLine(x + r, x + q, c + r, m0, m1);
-    }
-    return;
-  }
-  if (split == n_s) return;
-  std::copy(join_hi.begin() + m0, join_hi.begin() + m1, x + lineOffset(split) + m0);
-  for (int s = split + 1; s < n_s; ++s) {
-    const std::size_t r = lineOffset(s), q = r - ld;
-    if (s <= s1) substituteLine(x + r, x + q, c + r, m0, m1);
-    else substituteZeroLine(x + r, x + q, c + r, m0, m1);
+  if (h == 1 && split == n_s) return;
+  const int dir = h == 0 ? -1 : 1, first = h == 0 ? split - 1 : split, end = h == 0 ? -1 : n_s;
+  std::copy((h == 0 ? join_lo : join_hi).begin() + m0, (h == 0 ? join_lo : join_hi).begin() + m1, x + lineOffset(first) + m0);
+  for (int s = first + dir; s != end; s += dir) {
+    double *xr = x + lineOffset(s), *xq = x + lineOffset(s - dir);
+    const bool live = h == 0 ? s >= s0 : s <= s1;  // its eliminated value was written
+    byCoefficients(h, s, m0, m1, cp, tail_cp[h], [&](const double* c, int a, int b) {
+      if (live) substituteLine(xr, xq, c, a, b);
+      else substituteZeroLine(xr, xq, c, a, b);
+    });
   }
 }
 

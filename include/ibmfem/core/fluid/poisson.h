@@ -130,6 +130,9 @@ class FftPoissonSolver : public PoissonSolver {
   std::string name() const override { return "fftw+tridiagonal"; }
   /// FFTW plans are per thread count: the first call with a new count plans for it.
   void setThreads(int threads) override;
+  /// The share of (line, wavenumber) pairs whose tridiagonal sweeps read the stored coefficients; the
+  /// others' recursions have reached their fixed point and read one line of them (bench_fluid's count).
+  double coefficientShare() const;
 
  private:
   struct Impl;
