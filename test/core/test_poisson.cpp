@@ -292,12 +292,14 @@ TEST(Poisson, FusedEndsSolveIsExactForEveryBoundaryAndSize) {
 TEST(Poisson, TwoHalvesOfTheSweepsGiveTheFullSolutionForAnySupportAndThreadCount) {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> u(-1, 1);
-  const int nx = 100, ny = 72;
-  const double dx = 0.02, dy = 0.025;
-  const std::vector<CellRange> supports{{5, 12, 3, 20}, {70, 99, 40, 71}, {30, 80, 20, 50}};
-  const std::vector<CellRange> everywhere{{0, nx - 1, 0, ny - 1}};
+  // Even and odd lengths (an odd real-to-real line has an odd number of doubles: runs of lines start
+  // on even lines), supports that start on odd lines.
+  for (const std::pair<int, int>& n : {std::pair<int, int>{100, 72}, {101, 73}})
   for (const PoissonBoundary& bc : allCombinations())
-    for (const CellRange& sup : supports) {
+    for (const CellRange& sup : {CellRange{5, 12, 3, 20}, CellRange{70, n.first - 1, 41, n.second - 1}, CellRange{31, 80, 21, 50}}) {
+      const int nx = n.first, ny = n.second;
+      const double dx = 0.02, dy = 0.025;
+      const std::vector<CellRange> everywhere{{0, nx - 1, 0, ny - 1}};
       std::vector<double> r(nx * ny, 0.0), lp;
       double mean = 0;
       int count = 0;

@@ -86,7 +86,7 @@ FftPoissonSolver::Impl::Impl(int nx_, int ny_, double dx, double dy, const Poiss
   norm = tt.norm * (transform_both ? ts.norm : 1.0);
   buf.assign(lineOffset(n_s), 0.0);
   split = n_s;  // one half unless the tridiagonal solves split the lines (factorTridiagonals)
-  makePlans();
+  if (transform_both) makePlans();  // whole-array plans; otherwise every transform runs by blocks
   if (!transform_both) {
     factorTridiagonals();
     makeBlockPlans();
@@ -98,11 +98,10 @@ FftPoissonSolver::Impl::~Impl() {
     Plans& pl = set.second;
     for (fftw_plan p : {pl.fwd_t, pl.bwd_t, pl.fwd_s, pl.bwd_s})
       if (p) fftw_destroy_plan(p);
-    for (auto* m : {&pl.fwd_lines, &pl.bwd_lines})
-      for (auto& kv : *m) fftw_destroy_plan(kv.second);
   }
-  for (fftw_plan p : {block_fwd[0], block_fwd[1], block_bwd[0], block_bwd[1], dct_fwd[0], dct_fwd[1], dct_bwd[0], dct_bwd[1]})
-    if (p) fftw_destroy_plan(p);
+  for (auto& kv : block_plans)
+    for (fftw_plan p : kv.second)
+      if (p) fftw_destroy_plan(p);
 }
 
 /// Measuring pays for the long runs on big grids; small grids (tests, small domains) plan by estimate.
@@ -134,9 +133,11 @@ void FftPoissonSolver::Impl::runLines(fftw_plan p, bool forward, double* x) cons
   else fftw_execute_dft_c2r(p, reinterpret_cast<fftw_complex*>(x), x);
 }
 
-/// Switches to the plans of n threads, planning them on first use (buf is scratch between solves).
+/// Switches to the plans of n threads, planning them on first use (buf is scratch between solves). Only
+/// a doubly periodic grid has whole-array plans; the block plans run on one thread each.
 void FftPoissonSolver::Impl::setThreads(int n) {
   threads = std::max(1, n);
+  if (!transform_both) return;
   auto it = plans_by_threads.find(threads);
   if (it == plans_by_threads.end()) {
     makePlans();
@@ -165,23 +166,23 @@ void FftPoissonSolver::Impl::makePlans() {
     bwd_s = across(&ts.backward);
     if (!fwd_s || !bwd_s) throw std::runtime_error("poisson: FFTW could not create a plan");
   }
-  *plans = Plans{fwd_t, bwd_t, fwd_s, bwd_s, {}, {}};
+  *plans = Plans{fwd_t, bwd_t, fwd_s, bwd_s};
   fftw_wisdom::save();
 }
 
 void FftPoissonSolver::Impl::makeBlockPlans() {
+  if (!tt.r2c && tt.forward == FFTW_REDFT10) makeDctPlans();  // the blocks run by Makhoul's algorithm
+  for (int count : blockCounts())
+    if (count > 0) planBlocks(count, planFlags());
+}
+
+void FftPoissonSolver::Impl::planBlocks(int count, unsigned flags) {
+  if (block_plans.count(count)) return;
   std::lock_guard<std::mutex> lock(fftwPlannerMutex());
   fftw_plan_with_nthreads(1);
-  if (!tt.r2c && tt.forward == FFTW_REDFT10) {  // the blocks run by Makhoul's algorithm: its plans only
-    makeDctPlans();
-    return;
-  }
-  const std::array<int, 2> counts = blockCounts();
-  for (int k = 0; k < 2; ++k) {
-    if (counts[k] == 0) continue;
-    block_fwd[k] = planLines(counts[k], true, planFlags());
-    block_bwd[k] = planLines(counts[k], false, planFlags());
-  }
+  std::array<fftw_plan, 2> p = makhoul ? planDct(count, flags)
+                                       : std::array<fftw_plan, 2>{planLines(count, true, flags), planLines(count, false, flags)};
+  block_plans[count] = p;
   fftw_wisdom::save();
 }
 
@@ -330,15 +331,20 @@ void FftPoissonSolver::Impl::solveTransformed() {
 
 void FftPoissonSolver::Impl::solve(const std::vector<double>& rhs, std::vector<double>& p) {
   if (rhs.size() != cells()) throw std::invalid_argument("poisson: rhs has the wrong size");
-  gather(rhs);
-  fftw_execute(fwd_t);
-  finish(p);
-}
-
-void FftPoissonSolver::Impl::finish(std::vector<double>& p) {
+  if (!transform_both) {  // by blocks of lines, as the fused solve (poisson_fft_lines.cpp)
+    solve(rhs, p, CellRange{0, nx - 1, 0, ny - 1});
+    return;
+  }
+  wholeForward(rhs);
   solveTransformed();
   fftw_execute(bwd_t);
   scatter(p);
+}
+
+/// The rhs gathered into buf and transformed along t by the whole-array plan (both axes periodic).
+void FftPoissonSolver::Impl::wholeForward(const std::vector<double>& rhs) {
+  gather(rhs);
+  fftw_execute(fwd_t);
 }
 
 FftPoissonSolver::FftPoissonSolver(int nx, int ny, double dx, double dy, const PoissonBoundary& bc, int threads)

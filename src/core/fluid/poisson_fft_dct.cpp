@@ -25,26 +25,24 @@ void FftPoissonSolver::Impl::makeDctPlans() {
     tw_sin[k] = std::sin(M_PI * k / (2.0 * n_t));
   }
   scratch.assign(1, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
-  double* v = scratch[0].data();
+}
+
+std::array<fftw_plan, 2> FftPoissonSolver::Impl::planDct(int count, unsigned flags) {
+  double* v = scratch[0].data();  // the caller holds the planner lock, with 1 thread per plan
   auto* z = reinterpret_cast<fftw_complex*>(v);
   int n[1] = {n_t};
-  const std::array<int, 2> counts = blockCounts();
-  for (int k = 0; k < 2; ++k) {  // the caller holds the planner lock, with 1 thread per plan
-    if (counts[k] == 0) continue;
-    dct_fwd[k] = fftw_wisdom::plan([&](unsigned f) {
-      return fftw_plan_many_dft_r2c(1, n, counts[k], v, nullptr, 1, ldm, z, nullptr, 1, ldm / 2, f);
-    }, planFlags());
-    dct_bwd[k] = fftw_wisdom::plan([&](unsigned f) {
-      return fftw_plan_many_dft_c2r(1, n, counts[k], z, nullptr, 1, ldm / 2, v, nullptr, 1, ldm, f);
-    }, planFlags());
-    if (!dct_fwd[k] || !dct_bwd[k]) throw std::runtime_error("poisson: FFTW could not create a plan");
-  }
-  fftw_wisdom::save();
+  const fftw_plan fwd = fftw_wisdom::plan([&](unsigned f) {
+    return fftw_plan_many_dft_r2c(1, n, count, v, nullptr, 1, ldm, z, nullptr, 1, ldm / 2, f);
+  }, flags);
+  const fftw_plan bwd = fftw_wisdom::plan([&](unsigned f) {
+    return fftw_plan_many_dft_c2r(1, n, count, z, nullptr, 1, ldm / 2, v, nullptr, 1, ldm, f);
+  }, flags);
+  if (!fwd || !bwd) throw std::runtime_error("poisson: FFTW could not create a plan");
+  return {fwd, bwd};
 }
 
 void FftPoissonSolver::Impl::dctBlock(double* lines, int count, bool forward, double* scr) const {
   const int n = n_t, half = n / 2;
-  const int p = blockPlan(count);
   auto* z = reinterpret_cast<fftw_complex*>(scr);
   if (forward) {
     for (int l = 0; l < count; ++l) {
@@ -53,7 +51,7 @@ void FftPoissonSolver::Impl::dctBlock(double* lines, int count, bool forward, do
       for (int j = 0; 2 * j < n; ++j) v[j] = x[2 * j];
       for (int j = 0; 2 * j + 1 < n; ++j) v[n - 1 - j] = x[2 * j + 1];
     }
-    fftw_execute_dft_r2c(dct_fwd[p], scr, z);
+    fftw_execute_dft_r2c(blockPlan(count, true), scr, z);
     for (int l = 0; l < count; ++l) {
       const double* V = scr + static_cast<std::size_t>(l) * ldm;  // (re, im) of k = 0 .. n/2
       double* y = lines + lineOffset(l);
@@ -78,7 +76,7 @@ void FftPoissonSolver::Impl::dctBlock(double* lines, int count, bool forward, do
     }
     if (n % 2 == 0) V[2 * half + 1] = 0.0;  // the Nyquist coefficient of real data is real
   }
-  fftw_execute_dft_c2r(dct_bwd[p], z, scr);
+  fftw_execute_dft_c2r(blockPlan(count, false), z, scr);
   for (int l = 0; l < count; ++l) {
     const double* v = scr + static_cast<std::size_t>(l) * ldm;
     double* x = lines + lineOffset(l);

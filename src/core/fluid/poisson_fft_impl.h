@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <vector>
@@ -64,18 +65,22 @@ struct FftPoissonSolver::Impl {
   std::vector<double> join_lo, join_hi;  // per m: the joined lines' solution, between the sweeps' phases
   double off = 0.0;                 // off-diagonal 1/h_s^2
   int pinned_mode = -1;             // singular mode (lambda = 0 with a singular s-direction)
-  // FFTW fixes the thread count of a plan when planning: one set of plans per count used.
+  // Whole-array plans, for a doubly periodic grid only (every other transform runs by blocks of lines,
+  // with the 1-thread block plans below). FFTW fixes the thread count of a plan when planning: one set
+  // of plans per count used.
   struct Plans {
     fftw_plan fwd_t = nullptr, bwd_t = nullptr, fwd_s = nullptr, bwd_s = nullptr;
-    std::map<int, fftw_plan> fwd_lines, bwd_lines;  // transforms of a run of that many lines (supported rhs, windows)
   };
   std::map<int, Plans> plans_by_threads;
   Plans* plans = nullptr;  // those of `threads`
   fftw_plan fwd_t = nullptr, bwd_t = nullptr, fwd_s = nullptr, bwd_s = nullptr;  // copies of plans->...
-  // The fused solve(PoissonEnds&) works in blocks of kBlock lines (made and transformed while in
-  // cache), with 1-thread plans of one block and of the last, shorter one, run by our own threads.
+  // Every transform but a doubly periodic grid's works in blocks of at most kBlock lines (made and
+  // transformed while in cache), with 1-thread plans per block length, run by our own threads: the
+  // fused solve's full blocks and the last, shorter one planned at start-up, the lengths that runs of
+  // lines near the bodies end on by estimate on first use. For a DCT-II axis they are the plans of
+  // Makhoul's DFT on scratch lines, otherwise plans on buf's lines. [0]: forward, [1]: backward.
   static constexpr int kBlock = 32;
-  fftw_plan block_fwd[2] = {nullptr, nullptr}, block_bwd[2] = {nullptr, nullptr};  // not for a DCT-II axis
+  std::map<int, std::array<fftw_plan, 2>> block_plans;
   std::vector<double> pinned;  // the singular mode's column in the fused solve
   // A DCT-II axis (Neumann at both ends of t) in the fused solve: Makhoul's algorithm, a real-to-complex
   // DFT of the reordered line with a twiddle after it, since FFTW's own REDFT10 runs 3.6x slower than
@@ -84,7 +89,6 @@ struct FftPoissonSolver::Impl {
   int ldm = 0;                               // doubles per scratch line: 2 (n_t/2 + 1)
   std::vector<double> tw_cos, tw_sin;        // cos, sin(pi k / (2 n_t)), k = 0 .. n_t/2
   std::vector<std::vector<double>> scratch;  // per thread: kBlock scratch lines
-  fftw_plan dct_fwd[2] = {nullptr, nullptr}, dct_bwd[2] = {nullptr, nullptr};  // on scratch lines
 
   Impl(int nx_, int ny_, double dx, double dy, const PoissonBoundary& bc_, int threads_);
   ~Impl();
@@ -96,13 +100,16 @@ struct FftPoissonSolver::Impl {
   void setThreads(int n);
   void makePlans();
   void makeBlockPlans();
+  /// The block plans of `count` lines, planned with `flags` if there are none (takes the planner lock;
+  /// not inside a parallel region).
+  void planBlocks(int count, unsigned flags);
   void factorTridiagonals();
   void gather(const std::vector<double>& rhs);
   void scatter(std::vector<double>& p) const;
   void divideEigenvalues();
   void solveTransformed();
   void solve(const std::vector<double>& rhs, std::vector<double>& p);
-  void finish(std::vector<double>& p);
+  void wholeForward(const std::vector<double>& rhs);
 
   // poisson_fft_lines.cpp: sweeps and solves by lines
   void solvePinnedColumn(std::vector<double>& x) const;
@@ -148,11 +155,15 @@ struct FftPoissonSolver::Impl {
     c0 = lo + static_cast<int>(static_cast<long>(hi - lo) * s.rank / s.size);
     c1 = lo + static_cast<int>(static_cast<long>(hi - lo) * (s.rank + 1) / s.size);
   }
-  fftw_plan linesPlan(int count, bool forward = true);
   bool alignedLikeBuf(const double* p) const;
   bool supportLines(const CellRange& sup, int& s0, int& s1) const;
-  void gatherLines(const std::vector<double>& rhs, int s0, int s1, double* x) const;
   void copyLines(const std::vector<double>& rhs, int s0, int s1, double* x) const;
+  /// Runs of lines (first, last) cut into blocks of kBlock lines from each run's first; their lengths planned.
+  std::vector<std::pair<int, int>> blocksOf(std::vector<std::pair<int, int>> runs);
+  void transformBlocks(double* x, const std::vector<std::pair<int, int>>& blocks, bool forward,
+                       const std::function<void(int, int)>& fill);
+  void forwardLines(const std::vector<double>& rhs, int s0, int s1, double* x);
+  void backwardAll(std::vector<double>& p);
   CellBlock linesBlock(int s0, int s1, double* x) const;
   void solveCoefficients(const std::vector<double>& rhs, const CellRange& sup, std::vector<double>& c);
   void evaluate(const std::vector<double>& c, const std::vector<CellRange>& windows, std::vector<double>& p);
@@ -164,12 +175,12 @@ struct FftPoissonSolver::Impl {
   // poisson_fft_dct.cpp
   void makeDctPlans();
   void dctBlock(double* lines, int count, bool forward, double* scr) const;
+  std::array<fftw_plan, 2> planDct(int count, unsigned flags);  ///< Makhoul's DFTs of `count` scratch lines
 
   std::size_t cells() const { return static_cast<std::size_t>(nx) * ny; }
-  /// Lines in a full block and in the last, shorter one (0: none): the two block plans' counts.
+  /// Lines in a full block and in the last, shorter one (0: none): the fused solve's block lengths.
   std::array<int, 2> blockCounts() const { return {std::min(kBlock, n_s), n_s > kBlock ? n_s % kBlock : 0}; }
-  /// Which of the two block plans serves a block of `count` lines.
-  int blockPlan(int count) const { return count == std::min(kBlock, n_s) ? 0 : 1; }
+  fftw_plan blockPlan(int count, bool forward) const { return block_plans.at(count)[forward ? 0 : 1]; }
   std::size_t lineOffset(int s) const { return static_cast<std::size_t>(s) * ld; }
 };
 

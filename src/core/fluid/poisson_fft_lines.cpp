@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <functional>
 #include <stdexcept>
 
 #include "ibmfem/core/parallel/dispatch.h"
@@ -151,20 +152,7 @@ void FftPoissonSolver::Impl::substituteHalf(double* x, int h, int s0, int s1, in
   }
 }
 
-/// Plan for `count` consecutive transformed lines, made on first use. By estimate: a moving body
-/// asks for new counts now and then, and measuring (which would also overwrite buf) stalls the run
-/// for ~0.26 s per count on the thesis grid to gain ~7 % on these transforms. Callers still get the
-/// plan before they put data in buf.
-fftw_plan FftPoissonSolver::Impl::linesPlan(int count, bool forward) {
-  std::map<int, fftw_plan>& lines = forward ? plans->fwd_lines : plans->bwd_lines;
-  auto it = lines.find(count);
-  if (it != lines.end()) return it->second;
-  std::lock_guard<std::mutex> lock(fftwPlannerMutex());
-  fftw_plan_with_nthreads(threads);
-  return lines[count] = planLines(count, forward, FFTW_ESTIMATE);
-}
-
-/// A line-run plan made on buf may run on `p` if p is aligned like buf.
+/// The block plans, made on buf, may run on `p` if p is aligned like buf.
 bool FftPoissonSolver::Impl::alignedLikeBuf(const double* p) const {
   return fftw_alignment_of(const_cast<double*>(p)) == fftw_alignment_of(const_cast<double*>(buf.data()));
 }
@@ -174,12 +162,6 @@ bool FftPoissonSolver::Impl::supportLines(const CellRange& sup, int& s0, int& s1
   s0 = std::max(0, axis_t == 0 ? sup.j0 : sup.i0);
   s1 = std::min(n_s - 1, axis_t == 0 ? sup.j1 : sup.i1);
   return s0 <= s1;
-}
-
-/// Zeroes x (laid out like buf) and gathers the rhs lines s0..s1 into it.
-void FftPoissonSolver::Impl::gatherLines(const std::vector<double>& rhs, int s0, int s1, double* x) const {
-  std::fill(x, x + buf.size(), 0.0);
-  copyLines(rhs, s0, s1, x);
 }
 
 /// Gathers the rhs lines s0..s1 into x (laid out like buf); the other lines are not touched.
@@ -200,56 +182,99 @@ CellBlock FftPoissonSolver::Impl::linesBlock(int s0, int s1, double* x) const {
   return CellBlock{CellRange{s0, s1, 0, ny - 1}, first, ld, 1};
 }
 
-void FftPoissonSolver::Impl::solveCoefficients(const std::vector<double>& rhs, const CellRange& sup, std::vector<double>& c) {
-  if (rhs.size() != cells()) throw std::invalid_argument("poisson: rhs has the wrong size");
-  c.resize(buf.size());
-  int s0, s1;
-  const bool lines = supportLines(sup, s0, s1);
-  double* first = c.data() + lineOffset(lines ? s0 : 0);
-  if (!transform_both && lines && alignedLikeBuf(first) && alignedLikeBuf(buf.data() + lineOffset(s0))) {
-    // Gather, transform and solve in c itself: no copy of the whole array and not even a zero fill
-    // (the sweeps write the lines outside the support).
-    const fftw_plan plan = linesPlan(s1 - s0 + 1);
-    copyLines(rhs, s0, s1, c.data());
-    runLines(plan, true, first);
-    solveTridiagonals(c.data(), s0, s1);
-    return;
-  }
-  gather(rhs);
-  fftw_execute(fwd_t);
-  solveTransformed();
-  std::copy(buf.begin(), buf.end(), c.begin());
-}
-
-void FftPoissonSolver::Impl::evaluate(const std::vector<double>& c, const std::vector<CellRange>& windows, std::vector<double>& p) {
-  if (c.size() != buf.size()) throw std::invalid_argument("poisson: coefficients have the wrong size");
-  p.resize(cells());
-  // Runs of lines that cross a window, merged.
-  std::vector<std::pair<int, int>> runs;
-  for (const CellRange& w : windows) {
-    int s0, s1;
-    if (supportLines(w, s0, s1)) runs.emplace_back(s0, s1);
-  }
+std::vector<std::pair<int, int>> FftPoissonSolver::Impl::blocksOf(std::vector<std::pair<int, int>> runs) {
+  // A plan made on buf runs only on lines aligned like buf's first: with an odd number of doubles per
+  // line (a real-to-real axis of odd length), runs start on an even line. The extra line is valid data
+  // (a zero rhs line, or coefficients), and the sweeps still skip it.
+  if (!makhoul && ld % 2 == 1)
+    for (auto& r : runs) r.first -= r.first % 2;
   std::sort(runs.begin(), runs.end());
   std::vector<std::pair<int, int>> merged;
   for (const auto& r : runs) {
     if (!merged.empty() && r.first <= merged.back().second + 1) merged.back().second = std::max(merged.back().second, r.second);
     else merged.push_back(r);
   }
-  bool all_aligned = true;
-  for (const auto& r : merged) all_aligned = all_aligned && alignedLikeBuf(buf.data() + lineOffset(r.first));
-  if (all_aligned) {
-    std::vector<fftw_plan> run_plans;  // all of them first: planning may overwrite buf
-    for (const auto& r : merged) run_plans.push_back(linesPlan(r.second - r.first + 1, false));
-    for (std::size_t k = 0; k < merged.size(); ++k) {
-      const auto& r = merged[k];
-      const std::size_t from = lineOffset(r.first), len = lineOffset(r.second - r.first + 1);
-      std::copy(c.begin() + static_cast<std::ptrdiff_t>(from), c.begin() + static_cast<std::ptrdiff_t>(from + len), buf.begin() + static_cast<std::ptrdiff_t>(from));
-      runLines(run_plans[k], false, buf.data() + from);
+  std::vector<std::pair<int, int>> blocks;
+  for (const auto& r : merged)
+    for (int s0 = r.first; s0 <= r.second; s0 += kBlock) {
+      blocks.emplace_back(s0, std::min(r.second, s0 + kBlock - 1));
+      planBlocks(blocks.back().second - s0 + 1, FFTW_ESTIMATE);  // a new length: by estimate (no stall)
     }
-  } else {
+  return blocks;
+}
+
+/// Transforms the blocks (first, last line; sorted) of x, laid out and aligned like buf, in place along
+/// t, each first filled by fill(s0, s1) if given. By the threads of the half where each block starts
+/// (Share), with the 1-thread block plans, as the projection's fused solve: the same bits for any
+/// thread count, and a DCT-II axis by Makhoul's algorithm.
+void FftPoissonSolver::Impl::transformBlocks(double* x, const std::vector<std::pair<int, int>>& blocks, bool forward,
+                                             const std::function<void(int, int)>& fill) {
+  if (makhoul && scratch.size() < static_cast<std::size_t>(threads))
+    scratch.resize(threads, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
+#pragma omp parallel num_threads(threads)
+  {
+    const int nth = omp_get_num_threads(), id = omp_get_thread_num();
+    const Share sh = share(id, nth);
+    int lo, hi, k0, k1;
+    halfLines(sh.half, lo, hi);
+    auto starts_before = [](const std::pair<int, int>& b, int s) { return b.first < s; };
+    const auto first = std::lower_bound(blocks.begin(), blocks.end(), lo, starts_before);
+    const auto last = std::lower_bound(blocks.begin(), blocks.end(), hi, starts_before);
+    part(sh, static_cast<int>(first - blocks.begin()), static_cast<int>(last - blocks.begin()), k0, k1);
+    double* scr = makhoul ? scratch[id].data() : nullptr;
+    for (int k = k0; k < k1; ++k) {
+      if (fill) fill(blocks[k].first, blocks[k].second);
+      transformBlock(x, blocks[k].first, blocks[k].second, forward, scr);
+    }
+  }
+}
+
+/// The rhs lines s0..s1 into x (laid out like buf), transformed. The other lines are not touched.
+void FftPoissonSolver::Impl::forwardLines(const std::vector<double>& rhs, int s0, int s1, double* x) {
+  transformBlocks(x, blocksOf({{s0, s1}}), true, [&](int b0, int b1) { copyLines(rhs, b0, b1, x); });
+}
+
+/// buf (the solution transformed along t) transformed back and scattered into p.
+void FftPoissonSolver::Impl::backwardAll(std::vector<double>& p) {
+  transformBlocks(buf.data(), blocksOf({{0, n_s - 1}}), false, nullptr);
+  scatter(p);
+}
+
+void FftPoissonSolver::Impl::solveCoefficients(const std::vector<double>& rhs, const CellRange& sup, std::vector<double>& c) {
+  if (rhs.size() != cells()) throw std::invalid_argument("poisson: rhs has the wrong size");
+  c.resize(buf.size());
+  int s0, s1;
+  if (!supportLines(sup, s0, s1)) s0 = 0, s1 = n_s - 1;
+  if (transform_both) {
+    wholeForward(rhs);
+    solveTransformed();
+    std::copy(buf.begin(), buf.end(), c.begin());
+    return;
+  }
+  // Gather, transform and solve in c itself (if the block plans may run on it): no copy of the whole
+  // array and not even a zero fill (the sweeps write the lines outside the support without reading them).
+  double* x = alignedLikeBuf(c.data()) ? c.data() : buf.data();
+  forwardLines(rhs, s0, s1, x);
+  solveTridiagonals(x, s0, s1);
+  if (x != c.data()) std::copy(buf.begin(), buf.end(), c.begin());
+}
+
+void FftPoissonSolver::Impl::evaluate(const std::vector<double>& c, const std::vector<CellRange>& windows, std::vector<double>& p) {
+  if (c.size() != buf.size()) throw std::invalid_argument("poisson: coefficients have the wrong size");
+  p.resize(cells());
+  if (transform_both) {
     std::copy(c.begin(), c.end(), buf.begin());
     fftw_execute(bwd_t);
+  } else {
+    std::vector<std::pair<int, int>> runs;  // the lines that cross a window
+    for (const CellRange& w : windows) {
+      int s0, s1;
+      if (supportLines(w, s0, s1)) runs.emplace_back(s0, s1);
+    }
+    transformBlocks(buf.data(), blocksOf(runs), false, [&](int b0, int b1) {
+      std::copy(c.begin() + static_cast<std::ptrdiff_t>(lineOffset(b0)), c.begin() + static_cast<std::ptrdiff_t>(lineOffset(b1 + 1)),
+                buf.begin() + static_cast<std::ptrdiff_t>(lineOffset(b0)));
+    });
   }
   const double inv = 1.0 / norm;
   for (const CellRange& w : windows) {
@@ -260,20 +285,18 @@ void FftPoissonSolver::Impl::evaluate(const std::vector<double>& c, const std::v
 }
 
 // The transformed lines run along axis_t; line s is the row (axis_t = 0) or column (axis_t = 1) s.
-// Only lines that cross the support carry a nonzero rhs, so only they are gathered and transformed.
+// Only lines that cross the support carry a nonzero rhs, so only they are gathered and transformed
+// forward, and the sweeps do not read the other lines.
 void FftPoissonSolver::Impl::solve(const std::vector<double>& rhs, std::vector<double>& p, const CellRange& sup) {
   if (rhs.size() != cells()) throw std::invalid_argument("poisson: rhs has the wrong size");
   int s0, s1;
-  const bool lines = supportLines(sup, s0, s1);
-  double* first = buf.data() + lineOffset(lines ? s0 : 0);
-  if (transform_both || !lines || !alignedLikeBuf(first)) {
-    solve(rhs, p);  // no saving to be had (or the line run is not aligned like the planned array)
+  if (transform_both || !supportLines(sup, s0, s1)) {
+    solve(rhs, p);  // no saving to be had
     return;
   }
-  const fftw_plan plan = linesPlan(s1 - s0 + 1);
-  gatherLines(rhs, s0, s1, buf.data());
-  runLines(plan, true, first);
-  finish(p);
+  forwardLines(rhs, s0, s1, buf.data());
+  solveTridiagonals(buf.data(), s0, s1);
+  backwardAll(p);
 }
 
 void FftPoissonSolver::Impl::solve(PoissonEnds& ends) {
@@ -346,8 +369,7 @@ void FftPoissonSolver::Impl::transformBlock(double* x, int s0, int s1, bool forw
     dctBlock(x + lineOffset(s0), count, forward, scr);
     return;
   }
-  const fftw_plan* p = forward ? block_fwd : block_bwd;
-  runLines(p[blockPlan(count)], forward, x + lineOffset(s0));
+  runLines(blockPlan(count, forward), forward, x + lineOffset(s0));
 }
 
 }  // namespace ibmfem

@@ -119,11 +119,13 @@ class FftPoissonSolver : public PoissonSolver {
   /// the threads that made its blocks. One parallel region, and
   /// the same arithmetic for every thread count (1-thread FFTW plans run by our own threads).
   void solve(PoissonEnds& ends) override;
-  /// Transforms only the lines that cross the support (the others are zero): the forward transform
-  /// and the gather shrink to the support's share of the grid; the rest is the full solve.
+  /// Transforms only the blocks of lines that meet the support (the others are zero): the forward
+  /// transform and the gather shrink to the support's share of the grid; the rest is the full solve.
+  /// Every transform of this solver (but a doubly periodic grid's) runs by the fused solve's blocks,
+  /// with 1-thread plans run by its own threads: the same bits for any thread count.
   void solve(const std::vector<double>& rhs, std::vector<double>& p, const CellRange& support) override;
   /// Coefficients: the solution transformed along the transformed axis (after the tridiagonal solves,
-  /// before the backward transform); evaluate() back-transforms only the lines that cross the windows.
+  /// before the backward transform); evaluate() back-transforms only the blocks that meet the windows.
   void solveCoefficients(const std::vector<double>& rhs, const CellRange& support, std::vector<double>& coeffs) override;
   void evaluate(const std::vector<double>& coeffs, const std::vector<CellRange>& windows,
                 std::vector<double>& p) const override;
