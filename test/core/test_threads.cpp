@@ -4,6 +4,7 @@
 // between 1 and 2 threads gives rows and fields bit-identical to one thread.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <functional>
 #include <memory>
@@ -151,8 +152,8 @@ TEST(ThreadsAuto, SceneDefaultIsAutoAndNumbersStayFixed) {
 
 // The elastic airfoil (immersed boundary, FEM solid, FFT Poisson) with a tuner forced to switch
 // between 1 and 2 threads every few steps: every row and the final fields equal a 1-thread run's bit
-// for bit (both counts run the same element-wise loops and max-reductions, and FFTW's threaded plans
-// split the same transforms).
+// for bit (both counts run the same element-wise loops and max-reductions, and every transform runs by
+// blocks with 1-thread FFTW plans, poisson_fft_impl.h).
 TEST(ThreadsAuto, SwitchingThreadsGivesTheSameRowsAsOneThread) {
   const Scene s = loadScene(std::string(IBMFEM_SCENES) + "/airfoil_coarse_elastic.yaml");
   auto run = [&](bool automatic, std::vector<std::vector<double>>& rows) {
@@ -191,4 +192,36 @@ TEST(ThreadsAuto, SwitchingThreadsGivesTheSameRowsAsOneThread) {
   }
   EXPECT_EQ(0, std::memcmp(one->fluid().pressure().data(), tuned->fluid().pressure().data(),
                            one->fluid().pressure().size() * sizeof(double)));
+}
+
+// The shipped default scene (400 x 300, the windowed correction's supported solves and windows on
+// runs of lines whose lengths FFTW's threaded plans used to split differently, the nonlinear solid):
+// 2 threads give every row of 120 steps and the final fields of 1 thread, bit for bit (before, the rows
+// parted after 50-60 steps).
+TEST(Threads, TheDefaultSceneAtTwoThreadsIsOneThreadsBitForBit) {
+  // Planned by estimate, so that both runs plan alike (measured plans may differ from run to run).
+  setenv("IBMFEM_FFTW_PLANNER", "estimate", 1);
+  const Scene s = loadScene(std::string(IBMFEM_SCENES) + "/default.yaml");
+  const int kSteps = 120;
+  auto run = [&](int threads, std::vector<std::vector<double>>& rows) {
+    Scene sc = s;
+    sc.fluid.threads_auto = false;
+    sc.fluid.threads = threads;
+    auto sim = std::make_unique<Simulation>(sc);
+    for (int k = 0; k < kSteps; ++k) {
+      sim->step();
+      rows.push_back(sim->currentRow().values);
+    }
+    return sim;
+  };
+  std::vector<std::vector<double>> rows1, rows2;
+  const auto one = run(1, rows1);
+  const auto two = run(2, rows2);
+  ASSERT_EQ(rows1.size(), rows2.size());
+  for (std::size_t r = 0; r < rows1.size(); ++r)
+    EXPECT_EQ(0, std::memcmp(rows1[r].data(), rows2[r].data(), rows1[r].size() * sizeof(double))) << "row " << r;
+  for (int a = 0; a < 2; ++a)
+    EXPECT_EQ(0, std::memcmp(one->fluid().velocity()[a].data(), two->fluid().velocity()[a].data(),
+                             one->fluid().velocity()[a].size() * sizeof(double))) << "velocity " << a;
+  unsetenv("IBMFEM_FFTW_PLANNER");
 }
