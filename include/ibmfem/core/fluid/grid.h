@@ -16,10 +16,11 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <new>
 #include <vector>
 
 #include <Eigen/Core>
+
+#include "ibmfem/core/parallel/aligned.h"
 
 namespace ibmfem {
 
@@ -60,7 +61,7 @@ struct Grid {
 
   /// Padded array extent (indices -1 .. n+1); a row is a whole number of 64-byte cache lines (the
   /// entries past i = n+1 are unused), so that with Field's storage every row's cell i = 0 starts a line.
-  int sx() const { return (nx + 3 + 7) / 8 * 8; }
+  int sx() const { return wholeLines(nx + 3); }
   int sy() const { return ny + 3; }
   std::size_t size() const { return static_cast<std::size_t>(sx()) * sy(); }
 
@@ -102,23 +103,12 @@ class Field {
  private:
   // Cell (0, j) of every row on the first double of a cache line: the storage starts on a line and
   // entry 0, the ghost (-1, -1), kShift doubles into it (sx is a multiple of 8). The row kernels' vector
-  // loads then do not straddle lines: the fluid step at 400 x 300 took 0.89x the time on 1 thread
+  // loads then do not straddle lines: the fluid step at 400 x 300 took 0.94x the time on 1 thread
   // (bench_fluid, AVX-512 host).
   static constexpr std::size_t kShift = 7;
-  template <class T>
-  struct LineAllocator {
-    using value_type = T;
-    LineAllocator() = default;
-    template <class U>
-    LineAllocator(const LineAllocator<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))); }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(64)); }
-    bool operator==(const LineAllocator&) const { return true; }
-    bool operator!=(const LineAllocator&) const { return false; }
-  };
   int sx_ = 0;
   std::size_t size_ = 0;
-  std::vector<double, LineAllocator<double>> data_;
+  AlignedVector data_;
 };
 
 /// Bilinear interpolation of a field stored at `loc` to a point: four flat indices and their weights.
