@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "ibmfem/core/fluid/fluid.h"
+#include "ibmfem/core/parallel/aligned.h"
 
 using namespace ibmfem;
 using Clock = std::chrono::steady_clock;
@@ -129,6 +130,39 @@ double inCacheScaling(int threads) {
   return threads * run(1) / run(threads);
 }
 
+/// The host-state probe (twelfth session): two threads updating a 400 x 300 array split into halves of
+/// every row, against split into halves of the rows; the time ratio rows / halves of rows. On the 2-vCPU
+/// development VM it read 0.75 while two threads ran the fluid step at 3.4 ns/cell-step (1.8x one), and
+/// 0.24-0.27 in the host placement where they ran it at 5.3-5.5 (1.1x one) (the step's data crosses
+/// between the cores where its decompositions change, README "Twelfth session"). 1.0 with one thread.
+double rowSharing(int threads) {
+  if (threads < 2) return 1.0;
+  const int nx = 400, ny = 300, sx = 408;
+  AlignedVector a(static_cast<std::size_t>(sx) * ny, 1.0), b(a.size(), 0.5);
+  auto run = [&](bool halves_of_rows) {
+    double best = 1e300;
+    for (int r = 0; r < 50; ++r) {
+      const auto t0 = Clock::now();
+#pragma omp parallel num_threads(threads)
+      {
+        const int nth = omp_get_num_threads(), id = omp_get_thread_num();
+        const int j0 = halves_of_rows ? ny * id / nth : 0, j1 = halves_of_rows ? ny * (id + 1) / nth : ny;
+        const int i0 = halves_of_rows ? 0 : nx * id / nth, i1 = halves_of_rows ? nx : nx * (id + 1) / nth;
+        for (int j = j0; j < j1; ++j) {
+          double* ar = a.data() + static_cast<std::size_t>(j) * sx;
+          const double* br = b.data() + static_cast<std::size_t>(j) * sx;
+#pragma omp simd
+          for (int i = i0; i < i1; ++i) ar[i] += br[i] * 1e-9;
+        }
+      }
+      best = std::min(best, seconds(t0));
+    }
+    return best;
+  };
+  run(true);  // warm
+  return run(true) / run(false);
+}
+
 FluidParams thesisParams(const std::string& mode) {
   FluidParams p;
   p.rho = 1.0;
@@ -155,6 +189,7 @@ void benchMode(const Grid& g, const std::string& mode, int steps, int runs, doub
   const int triad_threads = mode == "auto" ? std::min(64, availableProcessors()) : std::max(1, std::atoi(mode.c_str()));
   const double triad0 = triadGBps(triad_threads);
   const double scaling = triad_threads > 1 ? inCacheScaling(triad_threads) : 1.0;
+  const double sharing = rowSharing(triad_threads);
   FluidSolver f(g, thesisParams(mode));
   for (int j = -1; j <= g.ny + 1; ++j)
     for (int i = -1; i <= g.nx + 1; ++i) {  // a sheared, vortical start so the advection has work to do
@@ -187,15 +222,15 @@ void benchMode(const Grid& g, const std::string& mode, int steps, int runs, doub
   std::printf("threads %s: %.2f ns/cell-step, %.3f ms/step, real-time factor %.3f | advection+diffusion %.0f%%, "
               "Poisson (incl. divergence) %.0f%%, boundaries+correction %.0f%% | triad %.1f GB/s (%d threads): "
               "%.0f B/cell-step at that rate = %.2f ns, %.2f of the ceiling | in-cache throughput of %d threads "
-              "%.2fx one | load %.2f -> %.2f%s\n",
+              "%.2fx one | row sharing %.2f | load %.2f -> %.2f%s\n",
               mode.c_str(), ns, m * 1e3, dt / m, 100 * pr / tot, 100 * po / tot, 100 * bo / tot, triad,
               f.threadTuner() ? f.activeThreads() : triad_threads,
-              g_counted_bytes, ceiling_ns, ceiling_ns / ns, triad_threads, scaling, load0, load1, tuned.c_str());
+              g_counted_bytes, ceiling_ns, ceiling_ns / ns, triad_threads, scaling, sharing, load0, load1, tuned.c_str());
   const double timed_steps = static_cast<double>(runs) * steps;
   std::printf("BENCH fluid threads=%s ns_cell_step=%.3f ms_step=%.4f rtf=%.3f predict_ms=%.4f poisson_ms=%.4f "
-              "cpu_ms_step=%.4f triad_gbs=%.2f ceiling_share=%.3f core_scaling=%.2f load0=%.2f load1=%.2f\n",
+              "cpu_ms_step=%.4f triad_gbs=%.2f ceiling_share=%.3f core_scaling=%.2f row_sharing=%.2f load0=%.2f load1=%.2f\n",
               mode.c_str(), ns, m * 1e3, dt / m, pr / timed_steps * 1e3, po / timed_steps * 1e3, median(cpu_per_step) * 1e3,
-              triad, ceiling_ns / ns, scaling, load0, load1);
+              triad, ceiling_ns / ns, scaling, sharing, load0, load1);
 }
 
 void benchPoisson(const Grid& g) {

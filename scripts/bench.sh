@@ -86,7 +86,7 @@ bytes=$(field counted "$(grep '^BENCH bytes' "$out/bench_fluid.txt")")
 while read -r line; do
   mode=$(field threads "$line")
   row "fluid step 400 × 300, threads $mode" "bench_fluid $steps --threads $mode" \
-      "$(field ns_cell_step "$line") ns/cell-step, $(field ms_step "$line") ms/step (predict $(field predict_ms "$line") ms, Poisson $(field poisson_ms "$line") ms), real-time factor $(field rtf "$line"); $(field ceiling_share "$line") of the triad ceiling for $bytes B/cell-step (counted); in-cache throughput of its threads $(field core_scaling "$line")× one (2: two whole cores)" \
+      "$(field ns_cell_step "$line") ns/cell-step, $(field ms_step "$line") ms/step (predict $(field predict_ms "$line") ms, Poisson $(field poisson_ms "$line") ms), real-time factor $(field rtf "$line"); $(field ceiling_share "$line") of the triad ceiling for $bytes B/cell-step (counted); in-cache throughput of its threads $(field core_scaling "$line")× one (2: two whole cores); row sharing $(field row_sharing "$line") (host-state probe, bench_fluid.cpp: 0.24–0.27 where 2 threads ran the step 1.1× one, 0.75 where 1.8×)" \
       "$(field load0 "$line") → $(field load1 "$line")" "$(field triad_gbs "$line") ($mode)"
 done < <(grep '^BENCH fluid' "$out/bench_fluid.txt")
 
