@@ -23,7 +23,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from peer_signal import harmonic_fit, read_meta  # noqa: E402 (shared by the peers' scripts)
+from peer_signal import harmonic_fit, read_meta, shedding_frequency  # noqa: E402 (shared by the peers' scripts)
 
 COLS = ["domain", "level", "alpha_deg", "solver", "cells", "iterations", "wall_s", "cpu_s", "peak_rss_mb",
         "cd", "cd_pressure", "cd_viscous", "cl", "cm_c4", "cm_le", "cd_drift", "cl_drift",
@@ -99,18 +99,7 @@ def periodic_metrics(t, cd, cl, t0, t1):
     if np.ptp(cl) < 1e-4:                       # steady: no frequency
         return dict(cd=cd_mean, cl=cl_mean, cl_amp=np.ptp(cl) / 2, cd_amp=np.ptp(cd) / 2,
                     st=float("nan"), n_cycles=0)
-    nu_ = 8192
-    tu = np.linspace(t[0], t[-1], nu_)
-    spec = np.abs(np.fft.rfft(np.interp(tu, t, clm) * np.hanning(nu_), 16 * nu_))
-    freq = np.fft.rfftfreq(16 * nu_, tu[1] - tu[0])
-    st_fft = freq[np.argmax(spec[1:]) + 1]
-    tt = t - t[0]
-    fs = np.linspace(0.97 * st_fft, 1.03 * st_fft, 301)
-    res = [harmonic_fit(tt, clm, f)[1] for f in fs]
-    k = int(np.argmin(res))
-    fs = np.linspace(fs[max(k - 1, 0)], fs[min(k + 1, len(fs) - 1)], 201)
-    res = [harmonic_fit(tt, clm, f)[1] for f in fs]
-    st = float(fs[int(np.argmin(res))])
+    st, _ = shedding_frequency(t, clm)
     # upward zero crossings of Cl - mean (hysteresis 10 % of the half range) delimit the cycles
     h = 0.1 * np.ptp(clm) / 2
     tc, armed = [], False
