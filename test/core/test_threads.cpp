@@ -37,6 +37,33 @@ double drive(ThreadTuner& t, long steps, const std::function<double(int, long)>&
   return total;
 }
 
+
+/// `steps` steps of the scene, every row kept.
+std::unique_ptr<Simulation> runRows(const Scene& sc, int steps, std::vector<std::vector<double>>& rows) {
+  auto sim = std::make_unique<Simulation>(sc);
+  for (int k = 0; k < steps; ++k) {
+    sim->step();
+    rows.push_back(sim->currentRow().values);
+  }
+  return sim;
+}
+
+/// Every row and the final velocity and pressure of two runs, bit for bit.
+void expectSameBits(const std::vector<std::vector<double>>& rows1, const std::vector<std::vector<double>>& rows2,
+                    const Simulation& one, const Simulation& two) {
+  ASSERT_EQ(rows1.size(), rows2.size());
+  for (std::size_t r = 0; r < rows1.size(); ++r) {
+    ASSERT_EQ(rows1[r].size(), rows2[r].size());
+    EXPECT_EQ(0, std::memcmp(rows1[r].data(), rows2[r].data(), rows1[r].size() * sizeof(double))) << "row " << r;
+  }
+  for (int a = 0; a < 2; ++a) {
+    const Field& u1 = one.fluid().velocity()[a];
+    const Field& u2 = two.fluid().velocity()[a];
+    EXPECT_EQ(0, std::memcmp(u1.data(), u2.data(), u1.size() * sizeof(double))) << "velocity " << a;
+  }
+  EXPECT_EQ(0, std::memcmp(one.fluid().pressure().data(), two.fluid().pressure().data(),
+                           one.fluid().pressure().size() * sizeof(double)));
+}
 }  // namespace
 
 TEST(ThreadTuner, QuietMachineKeepsMoreThreads) {
@@ -166,12 +193,7 @@ TEST(ThreadsAuto, SwitchingThreadsGivesTheSameRowsAsOneThread) {
     sc.fluid.tuner.margin = 0.0;
     sc.fluid.tuner.abort_ratio = 1e9;  // never stop a trial early: both counts run many steps
     sc.fluid.tuner.free_slack = 1e9;   // nor skip one for the load
-    auto sim = std::make_unique<Simulation>(sc);
-    for (int k = 0; k < 40; ++k) {
-      sim->step();
-      rows.push_back(sim->currentRow().values);
-    }
-    return sim;
+    return runRows(sc, 40, rows);
   };
   std::vector<std::vector<double>> rows1, rows_auto;
   const auto one = run(false, rows1);
@@ -180,18 +202,7 @@ TEST(ThreadsAuto, SwitchingThreadsGivesTheSameRowsAsOneThread) {
   ASSERT_NE(tuned->fluid().threadTuner(), nullptr);
   EXPECT_GT(tuned->fluid().threadTuner()->stepsAt(1), 10);
   EXPECT_GT(tuned->fluid().threadTuner()->stepsAt(2), 10);
-  ASSERT_EQ(rows1.size(), rows_auto.size());
-  for (std::size_t r = 0; r < rows1.size(); ++r) {
-    ASSERT_EQ(rows1[r].size(), rows_auto[r].size());
-    EXPECT_EQ(0, std::memcmp(rows1[r].data(), rows_auto[r].data(), rows1[r].size() * sizeof(double))) << "row " << r;
-  }
-  for (int a = 0; a < 2; ++a) {
-    const Field& u1 = one->fluid().velocity()[a];
-    const Field& u2 = tuned->fluid().velocity()[a];
-    EXPECT_EQ(0, std::memcmp(u1.data(), u2.data(), u1.size() * sizeof(double))) << "velocity " << a;
-  }
-  EXPECT_EQ(0, std::memcmp(one->fluid().pressure().data(), tuned->fluid().pressure().data(),
-                           one->fluid().pressure().size() * sizeof(double)));
+  expectSameBits(rows1, rows_auto, *one, *tuned);
 }
 
 // The shipped default scene (400 x 300, the windowed correction's supported solves and windows on
@@ -207,21 +218,11 @@ TEST(Threads, TheDefaultSceneAtTwoThreadsIsOneThreadsBitForBit) {
     Scene sc = s;
     sc.fluid.threads_auto = false;
     sc.fluid.threads = threads;
-    auto sim = std::make_unique<Simulation>(sc);
-    for (int k = 0; k < kSteps; ++k) {
-      sim->step();
-      rows.push_back(sim->currentRow().values);
-    }
-    return sim;
+    return runRows(sc, kSteps, rows);
   };
   std::vector<std::vector<double>> rows1, rows2;
   const auto one = run(1, rows1);
   const auto two = run(2, rows2);
-  ASSERT_EQ(rows1.size(), rows2.size());
-  for (std::size_t r = 0; r < rows1.size(); ++r)
-    EXPECT_EQ(0, std::memcmp(rows1[r].data(), rows2[r].data(), rows1[r].size() * sizeof(double))) << "row " << r;
-  for (int a = 0; a < 2; ++a)
-    EXPECT_EQ(0, std::memcmp(one->fluid().velocity()[a].data(), two->fluid().velocity()[a].data(),
-                             one->fluid().velocity()[a].size() * sizeof(double))) << "velocity " << a;
+  expectSameBits(rows1, rows2, *one, *two);
   unsetenv("IBMFEM_FFTW_PLANNER");
 }

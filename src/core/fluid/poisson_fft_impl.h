@@ -160,6 +160,7 @@ struct FftPoissonSolver::Impl {
   void copyLines(const std::vector<double>& rhs, int s0, int s1, double* x) const;
   /// Runs of lines (first, last) cut into blocks of kBlock lines from each run's first; their lengths planned.
   std::vector<std::pair<int, int>> blocksOf(std::vector<std::pair<int, int>> runs);
+  void ensureScratch();
   void transformBlocks(double* x, const std::vector<std::pair<int, int>>& blocks, bool forward,
                        const std::function<void(int, int)>& fill);
   void forwardLines(const std::vector<double>& rhs, int s0, int s1, double* x);

@@ -182,6 +182,12 @@ CellBlock FftPoissonSolver::Impl::linesBlock(int s0, int s1, double* x) const {
   return CellBlock{CellRange{s0, s1, 0, ny - 1}, first, ld, 1};
 }
 
+/// Makhoul's scratch lines for every thread of the next parallel region.
+void FftPoissonSolver::Impl::ensureScratch() {
+  if (makhoul && scratch.size() < static_cast<std::size_t>(threads))
+    scratch.resize(threads, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
+}
+
 std::vector<std::pair<int, int>> FftPoissonSolver::Impl::blocksOf(std::vector<std::pair<int, int>> runs) {
   // A plan made on buf runs only on lines aligned like buf's first: with an odd number of doubles per
   // line (a real-to-real axis of odd length), runs start on an even line. The extra line is valid data
@@ -209,8 +215,7 @@ std::vector<std::pair<int, int>> FftPoissonSolver::Impl::blocksOf(std::vector<st
 /// thread count, and a DCT-II axis by Makhoul's algorithm.
 void FftPoissonSolver::Impl::transformBlocks(double* x, const std::vector<std::pair<int, int>>& blocks, bool forward,
                                              const std::function<void(int, int)>& fill) {
-  if (makhoul && scratch.size() < static_cast<std::size_t>(threads))
-    scratch.resize(threads, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
+  ensureScratch();
 #pragma omp parallel num_threads(threads)
   {
     const int nth = omp_get_num_threads(), id = omp_get_thread_num();
@@ -322,8 +327,7 @@ void FftPoissonSolver::Impl::solve(PoissonEnds& ends) {
     s1 = std::min(n_s, s0 + kBlock) - 1;
     return x + lineOffset(s0);
   };
-  if (makhoul && scratch.size() < static_cast<std::size_t>(threads))
-    scratch.resize(threads, std::vector<double>(static_cast<std::size_t>(kBlock) * ldm, 0.0));
+  ensureScratch();
 #pragma omp parallel num_threads(threads)
   {
     const int nth = omp_get_num_threads(), id = omp_get_thread_num();
